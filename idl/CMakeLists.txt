@@ -1,0 +1,1 @@
+# idl: fastddsgen-generated types (see the dds work package)

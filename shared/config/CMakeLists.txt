@@ -1,0 +1,1 @@
+# owned by the config work package; library target fleetmap::config

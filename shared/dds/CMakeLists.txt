@@ -1,0 +1,1 @@
+# owned by the dds work package; library target fleetmap::dds

@@ -1,0 +1,1 @@
+# owned by the perception work package; library target fleetmap::perception

@@ -1,0 +1,1 @@
+# owned by the viz work package; library target fleetmap::viz

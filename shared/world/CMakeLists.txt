@@ -1,0 +1,1 @@
+# owned by the world work package; library target fleetmap::world

@@ -1,0 +1,3 @@
+fleetmap_add_test(geometry_core_test
+  SOURCES pose_test.cpp polygon_test.cpp labelled_polygon_test.cpp
+  LINKS fleetmap::geometry LABEL unit)
