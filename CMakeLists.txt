@@ -25,7 +25,7 @@ add_subdirectory(shared)
 add_subdirectory(idl)
 add_subdirectory(robot_agent)
 add_subdirectory(central_planner)
-# add_subdirectory(tools)  # enabled once the verbs build
+add_subdirectory(tools)
 add_subdirectory(bench)
 if(FLEETMAP_BUILD_TESTS)
   add_subdirectory(tests)

@@ -1,1 +1,3 @@
-# owned by the viz work package; library target fleetmap::viz
+fleetmap_add_library(viz
+  SOURCES svg.cpp scene.cpp
+  PUBLIC_LINKS fleetmap::geometry fleetmap::world fleetmap::perception fleetmap::messages)

@@ -1,1 +1,3 @@
-# owned by the world work package; library target fleetmap::world
+fleetmap_add_library(world
+  SOURCES world.cpp
+  PUBLIC_LINKS fleetmap::geometry)
