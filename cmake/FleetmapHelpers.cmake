@@ -5,6 +5,11 @@
 
 function(fleetmap_project_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2/-O3
+    # (GCC bug 105329); they are not in our code.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(FLEETMAP_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

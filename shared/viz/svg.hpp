@@ -18,8 +18,16 @@ struct Style {
   std::string dash;  // SVG stroke-dasharray, e.g. "2,3"; empty for solid
 };
 
+// A number for an SVG attribute: at most 3 decimals, trailing zeros dropped, "-0" as "0",
+// locale independent. Throws std::invalid_argument on NaN or infinity.
+std::string FormatNumber(double value);
+// Text with the five XML special characters (&, <, >, ", ') replaced by entities.
+std::string EscapeXml(const std::string& text);
+
 // An SVG canvas that maps the world box `view` (plus a margin) to pixels at `px_per_m`,
-// flipping y so that north is up.
+// flipping y so that north is up. ToString() gives an SVG 1.1 document (xmlns, width, height,
+// viewBox in pixels, white background); shapes with non-finite coordinates throw
+// std::invalid_argument, as do a non-positive scale or an empty view.
 class SvgDocument {
  public:
   SvgDocument(const geometry::Box2& view, double px_per_m, double margin_m = 1.0);
@@ -34,6 +42,13 @@ class SvgDocument {
             const std::string& colour = "black");
   // Text at a fixed pixel position from the top-left corner (titles, legends).
   void Caption(double x_px, double y_px, const std::string& text, double size_px = 14.0);
+  // Shapes at fixed pixel positions from the top-left corner (legend boxes and swatches).
+  void RectPx(double x_px, double y_px, double width_px, double height_px, const Style& style);
+  void LinePx(double x0_px, double y0_px, double x1_px, double y1_px, const Style& style);
+  void CirclePx(double x_px, double y_px, double radius_px, const Style& style);
+  // Pixel position of a world point (x right, y down), for tests and overlays.
+  geometry::Vec2 ToPixel(const geometry::Vec2& p) const;
+  double PxPerM() const { return px_per_m_; }
 
   std::string ToString() const;
   // Writes the document; throws InputError naming the path when it cannot.
@@ -47,6 +62,7 @@ class SvgDocument {
   geometry::Box2 view_;
   double px_per_m_;
   double margin_m_;
+  void Add(std::string element);
   std::vector<std::string> elements_;
 };
 

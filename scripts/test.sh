@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds fleetmap (Release preset) and runs every test: labels unit, integration, system.
+# Usage: scripts/test.sh [ctest args...]   e.g. scripts/test.sh -L unit
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+cmake --preset release
+cmake --build --preset release
+# Leftover shared-memory segments of a killed Fast DDS run would confuse later runs.
+command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
+ctest --preset release "$@"
