@@ -1,1 +1,1 @@
-# central planner: issue 3 (core) and issue 4 (node)
+# central planner: core in issue 3, DDS node in issue 4 (see README.md here)

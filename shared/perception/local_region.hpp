@@ -3,6 +3,14 @@
 // edges; the segments joining consecutive clusters, the range-limit boundary (polygonised
 // arcs where no return came back) and the sides of a limited field of view are FREE edges.
 // The result is a simple counter-clockwise polygon in the robot frame, one label per edge.
+// Boundary, in bearing order: for a limited field of view the robot origin, then per beam
+// either the fitted line covering it (FULL; cut at the range limit, beyond which it becomes
+// FREE arc), or the beam's own free range (FREE): its return when it was dropped by the fitter
+// (small objects keep the region conservative), the range limit when nothing came back
+// (polygonised arcs), a centimetre for an invalid too-short reading. Neighbouring lines of one
+// cluster meet at their intersection (a FULL corner) when it lies between their rays; every
+// other join is FREE. Line end points are placed on their beam rays, so the polygon is
+// star-shaped from the origin and simple by construction (and checked with Validate).
 #include <cstddef>
 #include <cstdint>
 
@@ -19,6 +27,8 @@ struct LocalRegionOptions {
   double arc_step_rad = 0.0872664626;  // 5 degrees
   // Consecutive fitted lines meeting at more than this turn count as a corner (N_e).
   double corner_min_angle_rad = 0.5235987756;  // 30 degrees
+  // A region whose vertices all lie this close to the robot is kDegenerate (nothing usable).
+  double min_region_radius_m = 0.05;
 };
 
 enum class RegionStatus : std::uint8_t {
@@ -32,10 +42,16 @@ const char* ToString(RegionStatus status);
 struct LocalRegion {
   RegionStatus status = RegionStatus::kDegenerate;
   geometry::LabelledPolygon polygon;  // robot frame
-  std::size_t corners = 0;            // junctions of consecutive fitted lines (paper N_e)
-  std::size_t end_points = 0;         // fitted-line ends next to a FREE edge (paper N_e)
+  // Junctions of consecutive lines of one cluster turning by more than corner_min_angle_rad,
+  // inside the range limit (paper N_e).
+  std::size_t corners = 0;
+  // FULL edge ends next to a FREE edge: the label changes around the ring (paper N_e).
+  std::size_t end_points = 0;
 };
 
+// Builds the local region of a scan from its line fit (paper 3.2). Throws std::invalid_argument
+// on bad options, bad scan geometry (CheckScanGeometry), a non-finite range limit, or a fit that
+// does not belong to the scan (beam indices outside it or out of bearing order). Thread-safe.
 class LocalRegionBuilder {
  public:
   explicit LocalRegionBuilder(LocalRegionOptions options = {});

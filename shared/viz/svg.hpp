@@ -9,6 +9,8 @@
 
 namespace fleetmap::viz {
 
+// How a shape is painted: SVG presentation attributes (colours as SVG colour strings, widths
+// in pixels so that line weights do not depend on the map's scale).
 struct Style {
   std::string stroke = "black";
   double stroke_width_px = 1.0;

@@ -12,7 +12,7 @@ else
   core_dirs=(shared/common shared/geometry shared/perception shared/map shared/messages
              central_planner/core robot_agent/core)
 fi
-forbidden='#include *[<"](fastdds/|fastrtps/|fastcdr/|yaml-cpp/|tinyxml2|nlohmann/|fstream|filesystem|cstdio|stdio\.h)|PubSubTypes|#include *"idl/|std::(if|of)stream|fopen\('
+forbidden='#include *[<"](fastdds/|fastrtps/|fastcdr/|yaml-cpp/|tinyxml2|nlohmann/|fstream|filesystem|cstdio|stdio\.h)|PubSubTypes|#include *"(fleetmap/idl/|idl/|shared/dds/)|std::(if|of)stream|fopen\('
 status=0
 for dir in "${core_dirs[@]}"; do
   [[ -d "$root/$dir" ]] || continue

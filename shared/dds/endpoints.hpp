@@ -1,0 +1,128 @@
+#pragma once
+// Typed writer and reader of core messages over one topic: Writer<M> converts with ToIdl and
+// publishes, Reader<M> takes samples and converts them back with FromIdl, so node code handles
+// only core messages. QoS comes from the topic's XML profile (topics.hpp). Both must be
+// destroyed before the Participant that made them.
+#include <chrono>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+#include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "shared/dds/conversions.hpp"
+#include "shared/dds/idl_types.hpp"
+#include "shared/dds/participant.hpp"
+#include "shared/dds/return_code.hpp"
+#include "shared/dds/topics.hpp"
+
+namespace fleetmap::dds {
+
+// Polls `matched` every 10 ms until it reaches `count` or `timeout` passes; true when reached.
+template <typename MatchedFn>
+bool WaitUntilMatched(MatchedFn matched, int count, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (matched() < count) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+template <typename Message>
+class Writer {
+ public:
+  using Traits = IdlTraits<Message>;
+
+  Writer(Participant& participant, const TopicInfo& topic)
+      : participant_(participant),
+        topic_name_(topic.name),
+        writer_(participant.CreateWriter(
+            topic, eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSub()))) {}
+  ~Writer() { participant_.DeleteWriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  // Converts and publishes one message; throws DdsError when Fast DDS refuses the sample (for
+  // instance a reliable history full for longer than max_blocking_time).
+  void Write(const Message& message) {
+    auto sample = ToIdl(message);
+    if (!writer_->write(&sample)) throw DdsError("DataWriter::write on " + topic_name_ + " failed");
+  }
+
+  int MatchedReaders() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    ThrowIfFailed(writer_->get_publication_matched_status(status),
+                  "get_publication_matched_status");
+    return status.current_count;
+  }
+
+  bool WaitForReaders(int count, std::chrono::milliseconds timeout) const {
+    return WaitUntilMatched([this] { return MatchedReaders(); }, count, timeout);
+  }
+
+  eprosima::fastdds::dds::DataWriter& Raw() const { return *writer_; }
+
+ private:
+  Participant& participant_;
+  std::string topic_name_;
+  eprosima::fastdds::dds::DataWriter* writer_;
+};
+
+template <typename Message>
+class Reader {
+ public:
+  using Traits = IdlTraits<Message>;
+  using Result = ConversionResult<Message>;
+
+  Reader(Participant& participant, const TopicInfo& topic)
+      : participant_(participant),
+        reader_(participant.CreateReader(
+            topic, eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSub()))) {}
+  ~Reader() { participant_.DeleteReader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // The next sample with data, converted (check its status); nullopt when none is waiting.
+  // Dispose and unregister notifications carry no data and are skipped.
+  std::optional<Result> Take() {
+    typename Traits::Idl sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (info.valid_data) return FromIdl(sample);
+    }
+    return std::nullopt;
+  }
+
+  // Take, waiting up to `timeout` for a sample to arrive.
+  std::optional<Result> TakeWithin(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    for (;;) {
+      if (auto result = Take()) return result;
+      const auto left = deadline - std::chrono::steady_clock::now();
+      if (left <= std::chrono::steady_clock::duration::zero()) return std::nullopt;
+      const double seconds = std::chrono::duration<double>(left).count();
+      reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(seconds));
+    }
+  }
+
+  int MatchedWriters() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    ThrowIfFailed(reader_->get_subscription_matched_status(status),
+                  "get_subscription_matched_status");
+    return status.current_count;
+  }
+
+  bool WaitForWriters(int count, std::chrono::milliseconds timeout) const {
+    return WaitUntilMatched([this] { return MatchedWriters(); }, count, timeout);
+  }
+
+  eprosima::fastdds::dds::DataReader& Raw() const { return *reader_; }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataReader* reader_;
+};
+
+}  // namespace fleetmap::dds

@@ -1,0 +1,3 @@
+fleetmap_add_test(agent_perception_pipeline_test
+  SOURCES perception_pipeline_test.cpp
+  LINKS fleetmap::agent_core fleetmap::io LABEL unit)
