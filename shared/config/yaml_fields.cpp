@@ -138,9 +138,10 @@ long long Fields::Integer(const std::string& key, long long fallback, Range rang
 
 double Fields::Angle(const std::string& stem, double fallback_rad, Range range_rad) {
   const std::string rad = stem + "_rad", deg = stem + "_deg";
+  known_.insert(rad);
+  known_.insert(deg);
   if (Has(rad) && Has(deg)) FailInput(deg, "give " + rad + " or " + deg + ", not both");
   if (!Has(deg)) return Number(rad, fallback_rad, range_rad);
-  known_.insert(rad);
   Range range_deg = range_rad;
   range_deg.lo = range_rad.lo > -1e299 ? range_rad.lo * kDegPerRad : range_rad.lo;
   range_deg.hi = range_rad.hi < 1e299 ? range_rad.hi * kDegPerRad : range_rad.hi;

@@ -1,11 +1,12 @@
 #include "shared/geometry/polygon_ops.hpp"
 
-#include <polyclipping/clipper.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <polyclipping/clipper.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fleetmap::geometry {
 
@@ -25,8 +26,8 @@ cl::cInt ToGrid(double v) {
   return static_cast<cl::cInt>(std::llround(units));
 }
 
-// The ring on the grid, without repeated vertices, oriented counter-clockwise when `ccw`.
-cl::Path ToPath(const Ring& ring, bool ccw) {
+// The ring on the grid, without repeated vertices.
+cl::Path ToPath(const Ring& ring) {
   cl::Path path;
   path.reserve(ring.size());
   for (const Vec2& p : ring) {
@@ -34,13 +35,16 @@ cl::Path ToPath(const Ring& ring, bool ccw) {
     if (path.empty() || path.back() != q) path.push_back(q);
   }
   while (path.size() > 1 && path.front() == path.back()) path.pop_back();
-  if (path.size() >= 3 && cl::Orientation(path) != ccw) cl::ReversePath(path);
   return path;
 }
 
-void AppendRing(const Ring& ring, bool ccw, cl::Paths& out) {
-  cl::Path path = ToPath(ring, ccw);
-  if (path.size() >= 3 && cl::Area(path) != 0.0) out.push_back(std::move(path));
+// Appends the ring unless it has no area; oriented counter-clockwise when `ccw`, clockwise
+// when not, or kept as given when `keep`.
+void AppendRing(const Ring& ring, bool ccw, cl::Paths& out, bool keep = false) {
+  cl::Path path = ToPath(ring);
+  if (path.size() < 3 || cl::Area(path) == 0.0) return;
+  if (!keep && cl::Orientation(path) != ccw) cl::ReversePath(path);
+  out.push_back(std::move(path));
 }
 
 cl::Paths ToPaths(const MultiPolygon& polygons) {
@@ -62,16 +66,72 @@ Ring ToRing(const cl::Path& path, bool ccw) {
   return ring;
 }
 
-// An outer node of a PolyTree becomes one Polygon; its children are its holes, whose own
+// Splits a closed path at every vertex it visits twice into loops that visit none twice
+// (a pinched ring becomes two rings touching at the pinch); loops without area are dropped.
+void SplitAtRepeats(const cl::Path& path, cl::Paths& loops) {
+  std::map<std::pair<cl::cInt, cl::cInt>, std::size_t> seen;  // vertex -> index in stack
+  cl::Path stack;
+  for (const cl::IntPoint& q : path) {
+    const auto it = seen.find({q.X, q.Y});
+    if (it == seen.end()) {
+      seen.emplace(std::make_pair(q.X, q.Y), stack.size());
+      stack.push_back(q);
+      continue;
+    }
+    cl::Path loop(stack.begin() + static_cast<long>(it->second), stack.end());
+    for (std::size_t i = it->second + 1; i < stack.size(); ++i)
+      seen.erase({stack[i].X, stack[i].Y});
+    stack.resize(it->second + 1);
+    if (loop.size() >= 3 && cl::Area(loop) != 0.0) loops.push_back(std::move(loop));
+  }
+  if (stack.size() >= 3 && cl::Area(stack) != 0.0) loops.push_back(std::move(stack));
+}
+
+// True when some vertex of `inner` lies strictly inside `outer`.
+bool Inside(const cl::Path& inner, const cl::Path& outer) {
+  for (const cl::IntPoint& q : inner) {
+    const int where = cl::PointInPolygon(q, outer);
+    if (where != -1) return where == 1;  // -1: on the boundary, undecided
+  }
+  return false;
+}
+
+// One PolyTree outer with its holes as Polygons with strictly simple rings: Clipper's fast
+// (not strictly simple) mode may return rings that touch themselves; their loops are sorted
+// into outers (counter-clockwise) and holes (clockwise), each hole going to the smallest
+// outer around it. (Clipper's own StrictlySimple took 5 s and more on the Willow map.)
+void AddPolygons(const cl::Path& outer, const cl::Paths& holes, MultiPolygon& out) {
+  cl::Paths loops;
+  SplitAtRepeats(outer, loops);
+  for (const cl::Path& h : holes) SplitAtRepeats(h, loops);
+  cl::Paths outers, inners;
+  for (cl::Path& loop : loops) (cl::Orientation(loop) ? outers : inners).push_back(std::move(loop));
+  if (outers.empty()) return;
+  const std::size_t first = out.size();
+  for (const cl::Path& o : outers) out.push_back(Polygon{ToRing(o, true), {}});
+  for (const cl::Path& h : inners) {
+    std::size_t best = 0;
+    double best_area = -1.0;
+    for (std::size_t i = 0; i < outers.size() && outers.size() > 1; ++i) {
+      const double area = cl::Area(outers[i]);
+      if ((best_area < 0.0 || area < best_area) && Inside(h, outers[i])) {
+        best = i;
+        best_area = area;
+      }
+    }
+    out[first + best].holes.push_back(ToRing(h, false));
+  }
+}
+
+// Every outer node of a PolyTree gives polygons; its children are its holes, whose own
 // children are outers again (islands inside holes).
 void AddOuter(const cl::PolyNode& node, MultiPolygon& out) {
-  Polygon polygon;
-  polygon.outer = ToRing(node.Contour, true);
+  cl::Paths holes;
   for (const cl::PolyNode* hole : node.Childs) {
-    polygon.holes.push_back(ToRing(hole->Contour, false));
+    holes.push_back(hole->Contour);
     for (const cl::PolyNode* island : hole->Childs) AddOuter(*island, out);
   }
-  out.push_back(std::move(polygon));
+  AddPolygons(node.Contour, holes, out);
 }
 
 MultiPolygon FromPolyTree(const cl::PolyTree& tree) {
@@ -84,7 +144,6 @@ MultiPolygon Execute(cl::ClipType type, const cl::Paths& subject, const cl::Path
   // Clipper reports an empty input as a failure; it is simply an empty result.
   if (subject.empty() && clip.empty()) return {};
   cl::Clipper clipper;
-  clipper.StrictlySimple(true);
   cl::PolyTree tree;
   try {
     clipper.AddPaths(subject, cl::ptSubject, true);
@@ -130,8 +189,14 @@ MultiPolygon Offset(const MultiPolygon& polygons, double delta_m, const OffsetOp
   offset.AddPaths(merged, cl::jtRound, cl::etClosedPolygon);
   cl::Paths result;
   offset.Execute(result, delta_m / kClipperUnitM);
-  // ClipperOffset's output may touch itself; one more union makes every ring strictly simple.
+  // One more union turns the offset's paths into a tree of outers and holes.
   return Execute(cl::ctUnion, result, {});
+}
+
+MultiPolygon FromOrientedRings(const std::vector<Ring>& rings) {
+  cl::Paths paths;
+  for (const Ring& ring : rings) AppendRing(ring, true, paths, /*keep=*/true);
+  return Execute(cl::ctUnion, paths, {});
 }
 
 MultiPolygon SimplifyPolygons(const MultiPolygon& polygons, double tolerance_m) {

@@ -7,8 +7,9 @@
 // Inputs: any set of rings; outer rings may be given in either orientation (they are turned
 // counter-clockwise) and holes are turned clockwise; overlapping polygons are allowed (the
 // fill rule is non-zero). Outputs: polygons whose outer rings are counter-clockwise and whose
-// holes are clockwise, every ring strictly simple (rings touching at a vertex are split),
-// no ring repeating its first vertex. Coordinates are rounded to the grid.
+// holes are clockwise, every ring strictly simple (a ring that would touch itself at a vertex
+// is split there; different rings may still touch at a vertex), no ring repeating its first
+// vertex. Coordinates are rounded to the grid.
 #include "shared/geometry/polygon.hpp"
 
 namespace fleetmap::geometry {
@@ -37,6 +38,12 @@ MultiPolygon Intersection(const MultiPolygon& a, const MultiPolygon& b);
 // std::invalid_argument for a non-finite delta or a non-positive arc tolerance.
 MultiPolygon Offset(const MultiPolygon& polygons, double delta_m,
                     const OffsetOptions& options = {});
+
+// The points whose winding number over `rings`, taken with their own orientation, is
+// positive: counter-clockwise rings add area and clockwise rings cut it away. Assembles traced
+// contours (outer boundaries counter-clockwise, boundaries of holes clockwise) into polygons
+// with holes, whatever their order.
+MultiPolygon FromOrientedRings(const std::vector<Ring>& rings);
 
 // Douglas-Peucker simplification of every ring with `tolerance_m`, keeping a ring unchanged
 // where its simplified version would not be simple or would vanish, followed by a union so the

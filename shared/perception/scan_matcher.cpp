@@ -354,27 +354,28 @@ struct Refined {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
 };
 
-// One Gauss-Newton step of the Cauchy-weighted point-to-line error; false when fewer than
-// three correspondences remain or the system is singular.
-bool GaussNewtonStep(ModelGrid& grid, const Points& scan, const Pose2& pose,
-                     const ScanMatcherOptions& o, Eigen::Vector3d* delta, Eigen::Matrix3d* cov) {
+// One Gauss-Newton step of the Cauchy-weighted point-to-line error at `pose`. Sets `cost`,
+// the mean Cauchy loss over all points (points without a partner count as truncated); false
+// when fewer than three correspondences remain or the system is singular.
+bool GaussNewtonStep(ModelGrid& grid, const Points& scan, const Pose2& pose, const ScanMatcherOptions& o,
+                     Eigen::Vector3d* delta, Eigen::Matrix3d* cov, double* cost) {
   Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
   Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
   double wsum = 0.0, wr2 = 0.0;
   const double c2 = o.refine_kernel_m * o.refine_kernel_m;
+  const auto loss = [c2](double r2) { return 0.5 * c2 * std::log1p(r2 / c2); };
+  *cost = 0.0;
   const Rigid rigid(pose);
   for (const Vec2& s : scan) {
     const Vec2 w = rigid.Apply(s);
     double dist = 0.0;
     const int q = grid.Nearest(w, &dist);
-    if (q < 0) continue;
+    if (q < 0 || dist < 1e-12) { *cost += loss(dist * dist); continue; }
     const Vec2 diff = w - grid.points()[std::size_t(q)];
     Vec2 n = grid.Normal(q, o.normal_radius_m);
-    if (n.isZero()) {
-      if (dist < 1e-9) continue;
-      n = diff / dist;
-    }
+    if (n.isZero()) n = diff / dist;  // no line-like neighbourhood: point-to-point
     const double r = n.dot(diff);
+    *cost += loss(r * r);
     const double weight = 1.0 / (1.0 + r * r / c2);
     const Eigen::Vector3d j(n.x(), n.y(), n.y() * (w.x() - pose.x) - n.x() * (w.y() - pose.y));
     jtj += weight * j * j.transpose();
@@ -382,6 +383,7 @@ bool GaussNewtonStep(ModelGrid& grid, const Points& scan, const Pose2& pose,
     wsum += weight;
     wr2 += weight * r * r;
   }
+  *cost /= double(std::max<std::size_t>(1, scan.size()));
   if (wsum < 3.0) return false;
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(jtj + 1e-9 * Eigen::Matrix3d::Identity());
   if (ldlt.info() != Eigen::Success) return false;
@@ -390,20 +392,29 @@ bool GaussNewtonStep(ModelGrid& grid, const Points& scan, const Pose2& pose,
   return delta->allFinite();
 }
 
-// Gauss-Newton from `start`, first on the coarse subsample, then on every point.
+// Gauss-Newton from `start`, first on the coarse subsample, then on every point. A stage
+// ends when the step is below 0.1 mm and 1e-5 rad, or the cost stops falling (the pose
+// before a step that raised the cost is kept).
 Refined Refine(ModelGrid& grid, const Points& sub, const Points& scan, const Pose2& start,
                const ScanMatcherOptions& o) {
   Refined out;
   out.pose = start;
   for (const Points* pts : {&sub, &scan}) {
     out.converged = false;
+    double prev_cost = std::numeric_limits<double>::infinity();
+    Pose2 prev_pose = out.pose;
     for (std::size_t it = 0; it < o.max_refine_iterations && !out.converged; ++it) {
       Eigen::Vector3d delta;
-      if (!GaussNewtonStep(grid, *pts, out.pose, o, &delta, &out.covariance)) return out;
+      double cost = 0.0;
+      if (!GaussNewtonStep(grid, *pts, out.pose, o, &delta, &out.covariance, &cost)) return out;
       ++out.iterations;
+      if (cost > prev_cost) { out.pose = prev_pose; out.converged = true; break; }
+      out.converged = prev_cost - cost < 1e-6 * prev_cost;
+      prev_cost = cost;
+      prev_pose = out.pose;
       out.pose = {out.pose.x + delta(0), out.pose.y + delta(1),
                   geometry::NormalizeAngle(out.pose.theta + delta(2))};
-      out.converged = std::hypot(delta(0), delta(1)) < 1e-4 && std::abs(delta(2)) < 1e-5;
+      out.converged = out.converged || (std::hypot(delta(0), delta(1)) < 1e-4 && std::abs(delta(2)) < 1e-5);
     }
   }
   return out;
@@ -441,6 +452,18 @@ Points Strided(const Points& scan, std::size_t max_points) {
   const double step = double(scan.size()) / double(max_points);
   for (std::size_t i = 0; i < max_points; ++i) out.push_back(scan[std::size_t(double(i) * step)]);
   return out;
+}
+
+// Refuse rather than hand on a doubtful alignment: too little overlap, or a refinement that
+// did not settle or wandered beyond 1.5 times the search window.
+MatchStatus Decide(const MatchResult& r, const Pose2& guess, bool converged, double res,
+                   const ScanMatcherOptions& o) {
+  if (r.score.overlap < o.min_overlap) return MatchStatus::kInsufficientOverlap;
+  const double dtheta = std::abs(geometry::NormalizeAngle(r.pose.theta - guess.theta));
+  const bool inside = std::abs(r.pose.x - guess.x) <= 1.5 * o.search_window_m + res &&
+                      std::abs(r.pose.y - guess.y) <= 1.5 * o.search_window_m + res &&
+                      dtheta <= 1.5 * o.search_window_rad + o.angular_step_rad;
+  return converged && inside ? MatchStatus::kOk : MatchStatus::kNotConverged;
 }
 
 void Check(bool ok, const char* what) {
@@ -520,14 +543,8 @@ MatchResult ScanMatcher::Match(const Points& scan_points, const Points& model_po
       best_converged = r.converged;
     }
   }
-  const Pose2 d = geometry::Between(guess, result.pose);
-  const bool inside = std::abs(result.pose.x - guess.x) <= 1.5 * o.search_window_m + grid.res() &&
-                      std::abs(result.pose.y - guess.y) <= 1.5 * o.search_window_m + grid.res() &&
-                      std::abs(d.theta) <= 1.5 * o.search_window_rad + o.angular_step_rad;
   result.confidence = result.score.overlap * std::clamp(1.0 - best / o.max_correspondence_m, 0.0, 1.0);
-  if (result.score.overlap < o.min_overlap) result.status = MatchStatus::kInsufficientOverlap;
-  else if (!best_converged || !inside) result.status = MatchStatus::kNotConverged;
-  else result.status = MatchStatus::kOk;
+  result.status = Decide(result, guess, best_converged, grid.res(), o);
   return result;
 }
 

@@ -17,11 +17,15 @@
 // alignment. It is the mean-form analogue of what the K-th ranked form does by rank.
 //
 // Search: coarse-to-fine. (1) An exhaustive search over (dx, dy, dtheta) inside the window
-// around the guess, scoring h(scan -> model) on a truncated distance-transform grid of the
-// model (a subsample of the scan, integer cell shifts, one rotation at a time); (2) the best
-// few distinct minima are refined by Gauss-Newton point-to-line steps (normals from the model
-// points' neighbours, Cauchy weights) to sub-centimetre precision; (3) each refined pose is
-// scored by the exact two-sided H and the lowest wins.
+// around the guess (default 8 cm and 1 degree steps over +-0.3 m, +-8 degrees), scoring
+// h(scan -> model) of a subsample of the scan on a truncated distance-transform grid of the
+// model (exact distances from 4 cm cell centres; translations are whole-cell shifts); (2) the
+// best distinct minima (up to `candidates`, within `candidate_margin` of the best) are refined
+// by Gauss-Newton point-to-line steps (normals by PCA of the model points' neighbours, Cauchy
+// weights, exact nearest neighbours), first on the subsample and then on every point;
+// (3) each refined pose is scored by the exact two-sided H and the lowest wins.
+// Measured (Release, one core): 0.7 ms median per match for a 180-beam Intel scan against the
+// previous scan, 1.1 ms for a 360-beam FR079 scan.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>

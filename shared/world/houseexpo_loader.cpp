@@ -3,10 +3,9 @@
 // is the outline of the free space in metres ([[x, y], ...]). The world is one obstacle, the
 // outline's bounding box grown by a margin, with the outline cut out as its hole; the bounds
 // are the grown box, so the free space is exactly the outline's interior.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "shared/common/errors.hpp"
 #include "shared/geometry/polygon_ops.hpp"
@@ -50,8 +49,8 @@ World LoadHouseExpoWorld(const std::string& path, const WorldLoadOptions& option
   try {
     root = json::parse(in);
   } catch (const json::parse_error& e) {
-    throw InputError(path, "byte " + std::to_string(e.byte), std::string("JSON error: ") +
-                                                                  e.what());
+    throw InputError(path, "byte " + std::to_string(e.byte),
+                     std::string("JSON error: ") + e.what());
   }
   const geometry::Ring outline = ReadOutline(path, root);
   if (!(options.houseexpo_margin_m > 0.0))

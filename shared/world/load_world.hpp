@@ -11,10 +11,11 @@ namespace fleetmap::world {
 
 // Knobs of the loaders; the defaults suit the data shipped in config/worlds/.
 struct WorldLoadOptions {
-  // map_server maps: rings of occupied pixels are simplified (Douglas-Peucker) with this
-  // tolerance in pixels. 0.75 px straightens 45-degree staircases (their outer corners lie
-  // 1/sqrt(2) px off the diagonal) while keeping walls within one pixel of the image.
-  double map_simplify_tolerance_px = 0.75;
+  // map_server maps: outlines of occupied pixels are simplified (Douglas-Peucker) with this
+  // tolerance in pixels (0 keeps the exact staircase outlines). Half a pixel keeps every
+  // outline within the pixels it bounds; 45-degree staircases, whose corners lie 0.71 px off
+  // the diagonal, stay as they are.
+  double map_simplify_tolerance_px = 0.5;
   // map_server maps: cells between free_thresh and occupied_thresh (unknown) are obstacles.
   bool map_unknown_is_occupied = true;
   // HouseExpo: the solid around the free outline extends this far past its bounding box.

@@ -24,8 +24,7 @@ bool ParseDoubles(const std::string& text, std::vector<double>& values);
 geometry::Polygon PosedRectangle(const geometry::Pose2& pose, double sx, double sy);
 // The rectangle around segment a-b, `thickness` wide, extended by thickness/2 past each end
 // (square caps, so walls meeting at a corner close it).
-geometry::Polygon WallRectangle(const geometry::Vec2& a, const geometry::Vec2& b,
-                                double thickness);
+geometry::Polygon WallRectangle(const geometry::Vec2& a, const geometry::Vec2& b, double thickness);
 // Bounding box of the obstacles.
 geometry::Box2 ObstacleBounds(const World& world);
 

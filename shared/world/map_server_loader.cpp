@@ -5,9 +5,9 @@
 // free, and in between is unknown, which counts as occupied by default (a robot must not plan
 // through it). Image row 0 is the top (largest y).
 //
-// Occupied pixels become polygons: runs of occupied pixels in a row, merged downwards while
-// the next row has the same run, give rectangles; Clipper unites them and the rings are
-// simplified by WorldLoadOptions::map_simplify_tolerance_px.
+// Occupied pixels become polygons: their outlines are traced exactly (raster_contours.hpp),
+// simplified by WorldLoadOptions::map_simplify_tolerance_px and assembled by Clipper. (A
+// Clipper union of per-row rectangles took 10 s on Willow's 18,786 runs; tracing takes ms.)
 #include <cmath>
 #include <filesystem>
 
@@ -16,6 +16,7 @@
 #include "shared/world/load_world.hpp"
 #include "shared/world/loader_util.hpp"
 #include "shared/world/pgm_image.hpp"
+#include "shared/world/raster_contours.hpp"
 #include "shared/world/yaml_util.hpp"
 
 namespace fleetmap::world {
@@ -35,8 +36,9 @@ struct MapHeader {
 
 MapHeader ReadHeader(const YamlReader& r, const std::string& path, const YAML::Node& root) {
   r.ExpectMap(root, "");
-  r.ExpectOnlyKeys(root, "", {"image", "resolution", "origin", "negate", "occupied_thresh",
-                              "free_thresh", "mode"});
+  r.ExpectOnlyKeys(
+      root, "",
+      {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"});
   MapHeader h;
   const YAML::Node image = r.Required(root, "", "image");
   h.image_path = detail::ResolveBeside(path, r.String(image, "image"));
@@ -47,8 +49,8 @@ MapHeader ReadHeader(const YamlReader& r, const std::string& path, const YAML::N
     if (negate != 0.0 && negate != 1.0) r.Fail(root["negate"], "negate", "expected 0 or 1");
     h.negate = negate == 1.0;
   }
-  if (root["occupied_thresh"]) h.occupied_thresh = r.Double(root["occupied_thresh"],
-                                                            "occupied_thresh");
+  if (root["occupied_thresh"])
+    h.occupied_thresh = r.Double(root["occupied_thresh"], "occupied_thresh");
   if (root["free_thresh"]) h.free_thresh = r.Double(root["free_thresh"], "free_thresh");
   if (!(0.0 <= h.free_thresh && h.free_thresh <= h.occupied_thresh && h.occupied_thresh <= 1.0))
     r.Fail(root, "occupied_thresh", "need 0 <= free_thresh <= occupied_thresh <= 1");
@@ -71,34 +73,20 @@ std::vector<bool> OccupiedMask(const detail::GrayImage& image, const MapHeader& 
   return mask;
 }
 
-// Rectangles covering the mask in the map frame (origin at the lower-left corner): runs of a
-// row continue the rectangle above them when it spans exactly the same columns.
-geometry::MultiPolygon MaskRectangles(const std::vector<bool>& mask, int width, int height,
-                                      double res) {
-  struct Open { int c0, c1, top_row; };
-  geometry::MultiPolygon rects;
-  const auto close = [&](const Open& o, int end_row) {
-    const double x0 = o.c0 * res, x1 = o.c1 * res;
-    const double y1 = (height - o.top_row) * res, y0 = (height - end_row) * res;
-    rects.push_back(geometry::Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}});
-  };
-  std::vector<Open> open, next;
-  for (int row = 0; row <= height; ++row) {
-    next.clear();
-    std::size_t k = 0;  // open rectangles and runs are both sorted by column
-    for (int c = 0; row < height && c < width;) {
-      const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
-      if (!mask[base + static_cast<std::size_t>(c)]) { ++c; continue; }
-      const int c0 = c;
-      while (c < width && mask[base + static_cast<std::size_t>(c)]) ++c;
-      while (k < open.size() && open[k].c0 < c0) close(open[k++], row);
-      if (k < open.size() && open[k].c0 == c0 && open[k].c1 == c) next.push_back(open[k++]);
-      else next.push_back({c0, c, row});
+// Obstacle polygons in the map frame (origin at the image's lower-left corner): the traced
+// pixel outlines, each ring simplified unless that would make it non-simple, then assembled
+// into polygons with holes by winding.
+geometry::MultiPolygon MaskPolygons(const std::vector<bool>& mask, int width, int height,
+                                    double resolution, double tolerance_m) {
+  std::vector<geometry::Ring> rings = detail::TraceContours(mask, width, height, resolution);
+  if (tolerance_m > 0.0) {
+    for (geometry::Ring& ring : rings) {
+      geometry::Ring simple = geometry::SimplifyRing(ring, tolerance_m);
+      if (simple.size() >= 3 && simple.size() < ring.size() && geometry::IsSimple(simple))
+        ring.swap(simple);
     }
-    while (k < open.size()) close(open[k++], row);
-    open.swap(next);
   }
-  return rects;
+  return geometry::FromOrientedRings(rings);
 }
 
 }  // namespace
@@ -108,10 +96,8 @@ World LoadMapServerWorld(const std::string& path, const WorldLoadOptions& option
   const MapHeader h = ReadHeader(r, path, r.Load());
   const detail::GrayImage image = detail::ReadPgm(h.image_path);
   const std::vector<bool> mask = OccupiedMask(image, h, options.map_unknown_is_occupied);
-  geometry::MultiPolygon local = geometry::Union(
-      MaskRectangles(mask, image.width, image.height, h.resolution));
-  if (options.map_simplify_tolerance_px > 0.0)
-    local = geometry::SimplifyPolygons(local, options.map_simplify_tolerance_px * h.resolution);
+  geometry::MultiPolygon local = MaskPolygons(mask, image.width, image.height, h.resolution,
+                                              options.map_simplify_tolerance_px * h.resolution);
   World world;
   world.name = detail::FileStem(path);
   for (geometry::Polygon& polygon : local) {
@@ -120,8 +106,8 @@ World LoadMapServerWorld(const std::string& path, const WorldLoadOptions& option
     world.obstacles.push_back(std::move(polygon));
   }
   const double w = image.width * h.resolution, hgt = image.height * h.resolution;
-  for (const geometry::Vec2& corner : {geometry::Vec2(0, 0), geometry::Vec2(w, 0),
-                                       geometry::Vec2(w, hgt), geometry::Vec2(0, hgt)})
+  for (const geometry::Vec2& corner :
+       {geometry::Vec2(0, 0), geometry::Vec2(w, 0), geometry::Vec2(w, hgt), geometry::Vec2(0, hgt)})
     world.bounds.Expand(h.origin.Transform(corner));
   return world;
 }

@@ -19,8 +19,8 @@ class PgmParser {
 
   GrayImage Parse() {
     if (data_.size() < 2 || data_[0] != 'P' || (data_[1] != '5' && data_[1] != '2'))
-      throw InputError(path_, "header", "not a PGM file: magic '" + data_.substr(0, 2) +
-                                            "' (expected P5 or P2)");
+      throw InputError(path_, "header",
+                       "not a PGM file: magic '" + data_.substr(0, 2) + "' (expected P5 or P2)");
     const bool binary = data_[1] == '5';
     pos_ = 2;
     GrayImage image;
@@ -31,8 +31,10 @@ class PgmParser {
         static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
     if (count > kMaxPixels) throw InputError(path_, "header", "image too large");
     image.pixels.resize(count);
-    if (binary) ReadBinary(image);
-    else ReadPlain(image);
+    if (binary)
+      ReadBinary(image);
+    else
+      ReadPlain(image);
     return image;
   }
 
@@ -59,9 +61,9 @@ class PgmParser {
       ++digits;
     }
     if (digits == 0 || value < min || value > max)
-      throw InputError(path_, location, std::string("bad or missing ") + what + " (expected " +
-                                            std::to_string(min) + ".." + std::to_string(max) +
-                                            ")");
+      throw InputError(path_, location,
+                       std::string("bad or missing ") + what + " (expected " + std::to_string(min) +
+                           ".." + std::to_string(max) + ")");
     return value;
   }
 
@@ -78,9 +80,8 @@ class PgmParser {
                            std::to_string(data_.size() - pos_));
     const auto* raw = reinterpret_cast<const unsigned char*>(data_.data() + pos_);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-      const std::uint16_t v = bytes_per == 2
-                                  ? static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1])
-                                  : raw[i];
+      const std::uint16_t v =
+          bytes_per == 2 ? static_cast<std::uint16_t>(raw[2 * i] << 8 | raw[2 * i + 1]) : raw[i];
       if (v > image.max_value)
         throw InputError(path_, "pixel data", "pixel " + std::to_string(i) + " exceeds maxval");
       image.pixels[i] = v;
@@ -94,7 +95,8 @@ class PgmParser {
         throw InputError(path_, "pixel data",
                          "truncated: expected " + std::to_string(image.pixels.size()) +
                              " values, found " + std::to_string(i));
-      image.pixels[i] = static_cast<std::uint16_t>(Integer("pixel value", 0, image.max_value, "pixel data"));
+      image.pixels[i] =
+          static_cast<std::uint16_t>(Integer("pixel value", 0, image.max_value, "pixel data"));
     }
   }
 

@@ -21,7 +21,9 @@ geometry::Polygon BoxPolygon(const geometry::Box2& box) {
 }
 
 // Uniform double in [0, 1) from the top 53 bits, identical on every standard library.
-double Uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform01(Rng& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 bool ReachesBorder(const geometry::Polygon& p, const geometry::Box2& bounds, double gap) {
   const geometry::Box2 b = geometry::BoundingBox(p.outer);

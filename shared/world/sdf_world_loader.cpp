@@ -23,8 +23,7 @@ class SdfReader {
 
   [[noreturn]] void Fail(const XMLElement* e, const std::string& where,
                          const std::string& message) const {
-    throw InputError(source_, std::to_string(e->GetLineNum()),
-                     "element " + where + ": " + message);
+    throw InputError(source_, std::to_string(e->GetLineNum()), "element " + where + ": " + message);
   }
 
   // The element's <pose> child as a planar pose (identity when absent or empty).
@@ -33,12 +32,12 @@ class SdfReader {
     if (pose == nullptr || pose->GetText() == nullptr) return {};
     std::vector<double> v;
     if (!detail::ParseDoubles(pose->GetText(), v))
-      Fail(pose, where + "/<pose>", "not a list of finite numbers: '" +
-                                        std::string(pose->GetText()) + "'");
+      Fail(pose, where + "/<pose>",
+           "not a list of finite numbers: '" + std::string(pose->GetText()) + "'");
     if (v.empty()) return {};
     if (v.size() != 6)
-      Fail(pose, where + "/<pose>", "expected 6 numbers (x y z roll pitch yaw), got " +
-                                        std::to_string(v.size()));
+      Fail(pose, where + "/<pose>",
+           "expected 6 numbers (x y z roll pitch yaw), got " + std::to_string(v.size()));
     return {v[0], v[1], v[5]};
   }
 
@@ -52,8 +51,8 @@ class SdfReader {
     if (size == nullptr || size->GetText() == nullptr) Fail(box, size_where, "missing");
     std::vector<double> v;
     if (!detail::ParseDoubles(size->GetText(), v) || v.size() != 3)
-      Fail(size, size_where, "expected 3 finite numbers, got '" +
-                                 std::string(size->GetText()) + "'");
+      Fail(size, size_where,
+           "expected 3 finite numbers, got '" + std::string(size->GetText()) + "'");
     if (v[0] < 0.0 || v[1] < 0.0 || v[2] < 0.0)
       Fail(size, size_where, "negative box size '" + std::string(size->GetText()) + "'");
     if (v[0] == 0.0 || v[1] == 0.0) return;  // no footprint

@@ -26,8 +26,7 @@ void YamlReader::Fail(const YAML::Node& node, const std::string& key,
                       const std::string& message) const {
   const std::string location = node.IsDefined() ? Line(node.Mark()) : std::string();
   throw InputError(source_, location,
-                   (key.empty() ? std::string("top level") : "key '" + key + "'") + ": " +
-                       message);
+                   (key.empty() ? std::string("top level") : "key '" + key + "'") + ": " + message);
 }
 
 YAML::Node YamlReader::Required(const YAML::Node& map, const std::string& key,
@@ -76,8 +75,8 @@ std::vector<double> YamlReader::Doubles(const YAML::Node& node, const std::strin
                                         std::size_t count) const {
   ExpectSequence(node, key);
   if (count > 0 && node.size() != count)
-    Fail(node, key, "expected " + std::to_string(count) + " numbers, got " +
-                        std::to_string(node.size()));
+    Fail(node, key,
+         "expected " + std::to_string(count) + " numbers, got " + std::to_string(node.size()));
   std::vector<double> values;
   for (std::size_t i = 0; i < node.size(); ++i) values.push_back(Double(node[i], Index(key, i)));
   return values;

@@ -9,6 +9,7 @@
 //   starts: [[x, y, theta], ...]
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "shared/common/errors.hpp"
@@ -96,6 +97,9 @@ World LoadBase(const YamlReader& r, const std::string& path, const YAML::Node& n
   const std::string base = detail::ResolveBeside(path, r.String(node, "base"));
   if (depth + 1 > options.max_base_depth)
     r.Fail(node, "base", "too many nested 'base:' files (a cycle?)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(base, ec))
+    r.Fail(node, "base", "file '" + base + "' not found");
   if (detail::LowerExtension(base) == ".yaml" || detail::LowerExtension(base) == ".yml") {
     const YAML::Node probe = YamlReader(base).Load();
     if (!(probe.IsMap() && probe["image"])) return LoadNativeYamlWorld(base, options, depth + 1);

@@ -41,7 +41,8 @@ struct RenderArgs {
   bool pose_given = false;  // --pose was on the command line (even if empty)
   std::string config_path;
   std::uint64_t seed = 1;
-  double px_per_m = 0.0;  // 0: 40 px/m for the scan, the world fitted to ~1400 px
+  double px_per_m = 0.0;  // when not given: 40 px/m for the scan, the world fitted to ~1400 px
+  bool px_per_m_given = false;
 };
 
 // One simulated perception at the render pose, all in the robot frame.
@@ -51,15 +52,22 @@ struct Perception {
   perception::LocalRegion region;
 };
 
+// `decimals` < 0: the shortest "%g" form.
 std::string Fixed(double v, int decimals) {
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  if (decimals < 0) std::snprintf(buf, sizeof(buf), "%g", v);
+  else std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
   return buf;
 }
 
 std::string PoseText(const geometry::Pose2& p) {
   return "x=" + Fixed(p.x, 2) + " m, y=" + Fixed(p.y, 2) + " m, theta=" + Fixed(p.theta, 3) +
          " rad";
+}
+
+// The plan's bounds, or the obstacles' box when a world has none.
+geometry::Box2 WorldBox(const world::World& world) {
+  return world.bounds.IsEmpty() ? geometry::BoundingBox(world.obstacles) : world.bounds;
 }
 
 [[noreturn]] void BadFlag(const std::string& flag, const std::string& value,
@@ -91,8 +99,7 @@ geometry::Pose2 ParsePoseFlag(const std::string& flag, const std::string& text) 
 // The sensor must stand in free space inside the world's bounds.
 void CheckPoseInWorld(const world::World& world, const geometry::Pose2& pose,
                       const std::string& flag, const std::string& text) {
-  const geometry::Box2 box =
-      world.bounds.IsEmpty() ? geometry::BoundingBox(world.obstacles) : world.bounds;
+  const geometry::Box2 box = WorldBox(world);
   if (!box.Contains(pose.Translation()))
     BadFlag(flag, text, "lies outside the world (bounds x " + Fixed(box.min.x(), 2) + ".." +
                             Fixed(box.max.x(), 2) + ", y " + Fixed(box.min.y(), 2) + ".." +
@@ -176,12 +183,11 @@ std::string SaveIn(const viz::SvgDocument& doc, const std::string& dir, const ch
 
 std::string RenderWorldSvg(const world::World& world, const geometry::Pose2& pose,
                            const RenderArgs& args) {
-  geometry::Box2 box =
-      world.bounds.IsEmpty() ? geometry::BoundingBox(world.obstacles) : world.bounds;
+  geometry::Box2 box = WorldBox(world);
   box.Expand(pose.Translation());
   const double side = std::max({box.Width(), box.Height(), 1.0});
   const double px =
-      args.px_per_m > 0.0 ? args.px_per_m : std::clamp(kWorldTargetPx / side, 2.0, 60.0);
+      args.px_per_m_given ? args.px_per_m : std::clamp(kWorldTargetPx / side, 2.0, 60.0);
   std::vector<viz::LegendItem> legend = {viz::LegendItem::kObstacle, viz::LegendItem::kRobot};
   if (!world.landmarks.empty()) legend.push_back(viz::LegendItem::kLandmark);
   const std::vector<std::string> caption = {
@@ -193,18 +199,27 @@ std::string RenderWorldSvg(const world::World& world, const geometry::Pose2& pos
       "render pose (dark blue disc): " + PoseText(pose)};
   viz::SvgDocument doc = Canvas(box, px, 1.0, legend.size(), caption.size());
   viz::DrawWorld(doc, world);
-  for (const geometry::Pose2& s : world.start_poses) viz::DrawRobot(doc, s, kRobotRadiusM, "#9ecae1");
-  viz::DrawRobot(doc, pose, kRobotRadiusM);
+  // At a whole-building scale the true radius is a few pixels: draw a marker at least 5 px.
+  const double marker_m = std::max(kRobotRadiusM, 5.0 / px);
+  for (const geometry::Pose2& s : world.start_poses) viz::DrawRobot(doc, s, marker_m, "#9ecae1");
+  viz::DrawRobot(doc, pose, marker_m);
   Header(doc, legend, caption);
   return SaveIn(doc, args.out_dir, "world.svg");
 }
 
 std::string RenderScanSvg(const world::World& world, const geometry::Pose2& pose,
                           const Perception& p, const RenderArgs& args) {
+  // The sensor's reach around the robot, cut to the world's box (a long-range sensor in a
+  // small building needs no empty yard around it).
   const double reach = p.scan.range_max + 0.5;
-  const geometry::Box2 box{pose.Translation() - geometry::Vec2(reach, reach),
-                           pose.Translation() + geometry::Vec2(reach, reach)};
-  const double px = args.px_per_m > 0.0 ? args.px_per_m : kScanPxPerM;
+  geometry::Box2 box{pose.Translation() - geometry::Vec2(reach, reach),
+                     pose.Translation() + geometry::Vec2(reach, reach)};
+  const geometry::Box2 world_box = WorldBox(world);
+  box.min = box.min.cwiseMax(world_box.min - geometry::Vec2(0.5, 0.5));
+  box.max = box.max.cwiseMin(world_box.max + geometry::Vec2(0.5, 0.5));
+  const double side = std::max({box.Width(), box.Height(), 1.0});
+  const double px = args.px_per_m_given ? args.px_per_m
+                                        : std::min(kScanPxPerM, kWorldTargetPx / side);
   const geometry::LabelledPolygon region = geometry::Transform(p.region.polygon, pose);
   const std::vector<viz::LegendItem> legend = {
       viz::LegendItem::kObstacle,   viz::LegendItem::kRegion,     viz::LegendItem::kFullEdge,
@@ -229,8 +244,9 @@ std::string RenderScanSvg(const world::World& world, const geometry::Pose2& pose
 }
 
 int RunRender(const RenderArgs& args) {
-  if (!(std::isfinite(args.px_per_m) && args.px_per_m >= 0.0 && args.px_per_m <= kMaxPxPerM))
-    BadFlag("--px-per-m", Fixed(args.px_per_m, 3), "must be in (0, 1000] pixels per metre");
+  if (args.px_per_m_given &&
+      !(std::isfinite(args.px_per_m) && args.px_per_m > 0.0 && args.px_per_m <= kMaxPxPerM))
+    BadFlag("--px-per-m", Fixed(args.px_per_m, -1), "must be in (0, 1000] pixels per metre");
   const config::SensorConfig sensors =
       args.config_path.empty() ? config::SensorConfig{} : config::LoadSensorConfig(args.config_path);
   world::World world = world::LoadWorld(args.world_path);
@@ -265,9 +281,11 @@ void AddRenderVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--config", args->config_path, "sensor configuration YAML");
   cmd->add_option("--seed", args->seed, "seed for the picked pose and the laser noise")
       ->capture_default_str();
-  cmd->add_option("--px-per-m", args->px_per_m, "scale; default 40 for the scan, fitted for the world");
-  cmd->callback([&run, args, pose] {
+  auto* px = cmd->add_option("--px-per-m", args->px_per_m,
+                             "scale; default 40 for the scan, the world fitted to ~1400 px");
+  cmd->callback([&run, args, pose, px] {
     args->pose_given = pose->count() > 0;
+    args->px_per_m_given = px->count() > 0;
     run = [args] { return RunRender(*args); };
   });
 }

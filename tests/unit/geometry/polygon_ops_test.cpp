@@ -109,8 +109,8 @@ TEST(PolygonOpsTest, ErodingAFrameGrowsTheHoleWithRoundCorners) {
 
 TEST(PolygonOpsTest, ErosionSplitsANarrowNeckAndOpeningRestoresRooms) {
   // Two 4 x 4 rooms joined by a 0.4 m wide corridor.
-  const MultiPolygon dumbbell = Union(
-      {RectPolygon(0, 0, 4, 4), RectPolygon(4, 1.8, 6, 2.2), RectPolygon(6, 0, 10, 4)});
+  const MultiPolygon dumbbell =
+      Union({RectPolygon(0, 0, 4, 4), RectPolygon(4, 1.8, 6, 2.2), RectPolygon(6, 0, 10, 4)});
   const MultiPolygon eroded = Offset(dumbbell, -0.3);
   EXPECT_EQ(eroded.size(), 2u);
   const MultiPolygon opened = Intersection(Offset(eroded, 0.3), dumbbell);
@@ -140,8 +140,7 @@ TEST(PolygonOpsTest, EmptyAndDegenerateInputs) {
 
 TEST(PolygonOpsTest, BadArgumentsThrow) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(Union(MultiPolygon{Polygon{{{0, 0}, {nan, 0}, {1, 1}}, {}}}),
-               std::invalid_argument);
+  EXPECT_THROW(Union(MultiPolygon{Polygon{{{0, 0}, {nan, 0}, {1, 1}}, {}}}), std::invalid_argument);
   EXPECT_THROW(Offset({RectPolygon(0, 0, 1, 1)}, nan), std::invalid_argument);
   EXPECT_THROW(Offset({RectPolygon(0, 0, 1, 1)}, 1.0, OffsetOptions{0.0}), std::invalid_argument);
   EXPECT_THROW(Union({RectPolygon(0, 0, 1e300, 1)}), std::invalid_argument);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "tests/unit/perception/synthetic_scan.hpp"
 
@@ -58,6 +60,7 @@ TEST(LineFitterTest, NoiseKeepsLineCountAndResidualNearSigma) {
     residual += fit.MeanRmsResidual() / kRuns;
   }
   EXPECT_GE(four_lines, std::size_t(kRuns - 1));
+  // Range noise of 1 cm is about 0.9 cm perpendicular to walls seen within +-45 degrees.
   EXPECT_NEAR(residual, 0.01, 0.002);
 }
 
@@ -131,6 +134,32 @@ TEST(LineFitterTest, RobotAgainstAWall) {
       EXPECT_NEAR(l.segment.a.x(), 0.03, 1e-6);
       EXPECT_NEAR(l.segment.b.x(), 0.03, 1e-6);
     }
+}
+
+TEST(LineFitterTest, ConcurrentFitsMatchSequentialOnes) {
+  // Two scan geometries alternate, so each thread's cached beam table is rebuilt often.
+  std::vector<LaserScan> scans;
+  for (std::uint32_t seed = 1; seed <= 8; ++seed) {
+    ScanSpec spec = seed % 2 ? RoomSpec() : ScanSpec{};
+    if (seed % 2 == 0) spec.angle_min = -std::numbers::pi / 2, spec.angle_increment = Deg(0.5);
+    spec.beams = seed % 2 ? 360 : 361;
+    spec.noise_sigma_m = 0.01;
+    spec.seed = seed;
+    scans.push_back(CastScan(BoxWalls(-2, -3, 4, 3), spec));
+  }
+  const LineFitter fitter;
+  std::vector<std::size_t> expected;
+  for (const auto& scan : scans) expected.push_back(fitter.Fit(scan).NumLines());
+  std::vector<std::size_t> mismatches(2, 0);
+  auto work = [&](std::size_t t) {
+    for (int rep = 0; rep < 200; ++rep)
+      for (std::size_t i = t; i < scans.size(); i += 1 + t)
+        if (fitter.Fit(scans[i]).NumLines() != expected[i]) ++mismatches[t];
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  EXPECT_EQ(mismatches[0] + mismatches[1], 0u);
 }
 
 TEST(LineFitterTest, BadInputThrows) {

@@ -22,3 +22,12 @@ foreach(pose IN LISTS bad)
   endif()
 endforeach()
 message(STATUS "every bad --pose gave exit status 2 naming the flag")
+
+# The scale flag is checked the same way.
+foreach(px 0 -3 nan 1e9)
+  execute_process(COMMAND "${FLEETMAP}" render --world "${WORLD}" --out "${OUT}" "--px-per-m=${px}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "--px-per-m")
+    message(FATAL_ERROR "--px-per-m=${px}: exit status ${rc}, expected 2 naming the flag\n${err}")
+  endif()
+endforeach()

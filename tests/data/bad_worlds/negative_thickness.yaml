@@ -1,0 +1,2 @@
+walls:
+  - {from: [0, 0], to: [4, 0], thickness: -0.1}

@@ -1,0 +1,2 @@
+wals:
+  - {from: [0, 0], to: [4, 0], thickness: 0.1}
