@@ -1,0 +1,66 @@
+#pragma once
+// The safe region and admissible paths of paper section 4: C_r-, the explored union shrunk by
+// the robot radius, is safe for navigation; a path is admissible when every segment lies
+// inside C_r-. Shortest admissible paths come from an exact visibility graph over the safe
+// region's reflex vertices (default) or, selectable, from OMPL with an exact motion validator.
+// CGAL, Clipper and OMPL stay inside the .cpp files.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shared/geometry/polygon.hpp"
+
+namespace fleetmap::planner {
+
+struct SafeRegionOptions {
+  double robot_radius_m = 0.25;
+  double margin_m = 0.05;  // extra clearance beyond the radius (tested in the unit tests)
+};
+
+// C_r-(explored): erosion by radius + margin (Clipper, round joins).
+geometry::MultiPolygon ComputeSafeRegion(const geometry::MultiPolygon& explored,
+                                         const SafeRegionOptions& options);
+
+// True when the whole segment lies in the region (boundary contact allowed; running along a
+// boundary edge handled explicitly).
+bool SegmentInside(const geometry::MultiPolygon& region, const geometry::Segment& segment);
+// True when every segment of the polyline lies in the region.
+bool IsAdmissible(const geometry::MultiPolygon& region, const std::vector<geometry::Vec2>& path);
+
+enum class PathStatus : std::uint8_t { kFound, kStartOutside, kGoalOutside, kNoPath };
+const char* ToString(PathStatus status);
+
+struct PathResult {
+  PathStatus status = PathStatus::kNoPath;
+  std::vector<geometry::Vec2> waypoints;  // start ... goal, admissible when kFound
+  double length_m = 0.0;
+  bool ok() const { return status == PathStatus::kFound; }
+};
+
+// Shortest admissible paths inside one fixed safe region.
+class PathPlanner {
+ public:
+  virtual ~PathPlanner() = default;
+  virtual PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const = 0;
+  // Path lengths from one start to many goals (infinity where unreachable). The default calls
+  // ShortestPath per goal; the visibility graph runs one Dijkstra.
+  virtual std::vector<double> PathLengths(const geometry::Vec2& from,
+                                          const std::vector<geometry::Vec2>& goals) const;
+  virtual std::string Name() const = 0;
+};
+
+enum class PathPlannerKind : std::uint8_t { kVisibilityGraph, kOmplRrtConnect, kOmplPrmStar };
+
+struct PathPlannerOptions {
+  PathPlannerKind kind = PathPlannerKind::kVisibilityGraph;
+  double ompl_time_limit_s = 0.05;  // per query
+  std::uint64_t seed = 1;           // OMPL's RNG seed, for reproducible runs
+  double simplify_tolerance_m = 0.02;  // safe region simplified before the graph is built
+};
+
+// Builds a planner for `safe_region`. Throws std::invalid_argument on a bad region or options.
+std::unique_ptr<PathPlanner> MakePathPlanner(const geometry::MultiPolygon& safe_region,
+                                             const PathPlannerOptions& options = {});
+
+}  // namespace fleetmap::planner

@@ -1,0 +1,1 @@
+# planner paths library (being written)

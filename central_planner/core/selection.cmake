@@ -1,0 +1,1 @@
+# planner selection library (being written)
