@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: builds fleetmap and runs the default demo on a real floor plan.
 # Today (issue 2) this is the perception demo: a simulated Pioneer with a 180-degree 8 m SICK laser
-# on the KTH campus floor 50041193, and the replay of the real Intel Research Lab laser log through
+# on the KTH campus floor 50041193 (config/worlds/kth_demo.yaml), and the replay of the real Intel Research Lab laser log through
 # line fitting and scan matching. Outputs go to out/demo/ (SVG figures and JSON metrics).
 # Usage: scripts/demo.sh [OUT_DIR]
 set -euo pipefail
@@ -11,6 +11,6 @@ scripts/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target fleetmap
 bin=build/release/tools/fleetmap/fleetmap
-"$bin" render --world config/worlds/kth/50041193.world --out "$out/render"
+"$bin" render --world config/worlds/kth_demo.yaml --out "$out/render"
 "$bin" scan --log tests/data/laser/intel-corrected.log.gz --out "$out/scan"
 echo "demo: figures and metrics written under $out/ (open $out/render/scan.svg)"

@@ -1,0 +1,18 @@
+# `fleetmap --help` and every verb's --help exit 0 and describe the verb; an unknown verb,
+# a missing required flag and a bad --log-level exit 2.
+execute_process(COMMAND "${FLEETMAP}" --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "render" OR NOT out MATCHES "scan")
+  message(FATAL_ERROR "fleetmap --help: exit ${rc}, output:\n${out}")
+endif()
+foreach(verb render scan)
+  execute_process(COMMAND "${FLEETMAP}" ${verb} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "--out")
+    message(FATAL_ERROR "fleetmap ${verb} --help: exit ${rc}, output:\n${out}")
+  endif()
+endforeach()
+foreach(args "frobnicate" "scan;--out;/tmp/x" "--log-level;loud;scan;--log;a;--out;b")
+  execute_process(COMMAND "${FLEETMAP}" ${args} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 2)
+    message(FATAL_ERROR "fleetmap ${args}: expected exit 2, got ${rc}\n${out}${err}")
+  endif()
+endforeach()
