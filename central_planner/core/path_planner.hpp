@@ -4,6 +4,7 @@
 // inside C_r-. Shortest admissible paths come from an exact visibility graph over the safe
 // region's reflex vertices (default) or, selectable, from OMPL with an exact motion validator.
 // CGAL, Clipper and OMPL stay inside the .cpp files.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -51,12 +52,18 @@ class PathPlanner {
 };
 
 enum class PathPlannerKind : std::uint8_t { kVisibilityGraph, kOmplRrtConnect, kOmplPrmStar };
+// Stable names for configs and reports: "visibility_graph", "ompl_rrt_connect", "ompl_prm_star".
+const char* ToString(PathPlannerKind kind);
 
 struct PathPlannerOptions {
   PathPlannerKind kind = PathPlannerKind::kVisibilityGraph;
   double ompl_time_limit_s = 0.05;  // per query
   std::uint64_t seed = 1;           // OMPL's RNG seed, for reproducible runs
   double simplify_tolerance_m = 0.02;  // safe region simplified before the graph is built
+  // The graph simplifies only regions with more vertices than this (graph nodes from the
+  // simplified inner copy, visibility always tested on the exact region; see
+  // visibility_graph.hpp). Smaller regions give exact shortest paths.
+  std::size_t simplify_above_vertices = 4000;
 };
 
 // Builds a planner for `safe_region`. Throws std::invalid_argument on a bad region or options.

@@ -1,0 +1,205 @@
+#include "central_planner/core/segment_inside.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "central_planner/core/path_planner.hpp"
+
+namespace fleetmap::planner {
+
+using geometry::Box2;
+using geometry::Segment;
+using geometry::Vec2;
+
+namespace {
+
+// Slack added around every edge's box before bucketing, so that touching points near a cell
+// border are always found from both sides.
+constexpr double kBucketSlackM = 1e-6;
+
+bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+Box2 SlackBox(const Segment& e) {
+  Box2 box = Box2::Empty();
+  box.Expand(e.a);
+  box.Expand(e.b);
+  box.min -= Vec2(kBucketSlackM, kBucketSlackM);
+  box.max += Vec2(kBucketSlackM, kBucketSlackM);
+  return box;
+}
+
+// Parameter of p projected on a->b (|b - a| = len > 0).
+double Project(const Vec2& a, const Vec2& b, double len, const Vec2& p) {
+  return (p - a).dot(b - a) / (len * len);
+}
+
+}  // namespace
+
+RegionIndex::RegionIndex(const geometry::MultiPolygon& region) {
+  for (const geometry::Polygon& polygon : region) {
+    const auto add_ring = [this](const geometry::Ring& ring) {
+      if (ring.size() < 3) throw std::invalid_argument("RegionIndex: ring with < 3 vertices");
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (!Finite(ring[i])) throw std::invalid_argument("RegionIndex: non-finite vertex");
+        edges_.push_back(geometry::Edge(ring, i));
+        bounds_.Expand(ring[i]);
+      }
+    };
+    add_ring(polygon.outer);
+    for (const geometry::Ring& hole : polygon.holes) add_ring(hole);
+  }
+  if (edges_.empty()) return;
+  const double n = static_cast<double>(edges_.size());
+  const double w = bounds_.Width() + 2 * kBucketSlackM, h = bounds_.Height() + 2 * kBucketSlackM;
+  cell_ = std::max(std::sqrt(w * h / n) * 1.5, 1e-6);
+  origin_ = bounds_.min - Vec2(kBucketSlackM, kBucketSlackM);
+  nx_ = static_cast<long>(w / cell_) + 1;
+  ny_ = static_cast<long>(h / cell_) + 1;
+  std::vector<std::uint32_t> counts(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+  const auto for_cells = [this](const Segment& e, auto&& fn) {
+    const CellRange r = RangeOf(SlackBox(e));
+    for (long cy = r.y0; cy <= r.y1; ++cy)
+      for (long cx = r.x0; cx <= r.x1; ++cx) fn(static_cast<std::size_t>(cy * nx_ + cx));
+  };
+  for (const Segment& e : edges_) for_cells(e, [&](std::size_t c) { ++counts[c + 1]; });
+  for (std::size_t c = 1; c < counts.size(); ++c) counts[c] += counts[c - 1];
+  offsets_ = counts;
+  items_.resize(offsets_.back());
+  for (std::uint32_t i = 0; i < edges_.size(); ++i)
+    for_cells(edges_[i], [&](std::size_t c) { items_[counts[c]++] = i; });
+}
+
+long RegionIndex::Column(double x) const {
+  return std::clamp(static_cast<long>(std::floor((x - origin_.x()) / cell_)), 0L, nx_ - 1);
+}
+
+long RegionIndex::Row(double y) const {
+  return std::clamp(static_cast<long>(std::floor((y - origin_.y()) / cell_)), 0L, ny_ - 1);
+}
+
+RegionIndex::CellRange RegionIndex::RangeOf(const Box2& box) const {
+  return {Column(box.min.x()), Column(box.max.x()), Row(box.min.y()), Row(box.max.y())};
+}
+
+const std::uint32_t* RegionIndex::CellBegin(long cx, long cy) const {
+  return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx)];
+}
+
+const std::uint32_t* RegionIndex::CellEnd(long cx, long cy) const {
+  return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx) + 1];
+}
+
+bool RegionIndex::OnBoundaryNear(const Vec2& p) const {
+  const long cx = Column(p.x()), cy = Row(p.y());
+  for (const std::uint32_t* it = CellBegin(cx, cy); it != CellEnd(cx, cy); ++it)
+    if (geometry::DistanceToSegment(p, edges_[*it]) <= kTouchEpsM) return true;
+  return false;
+}
+
+bool RegionIndex::Contains(const Vec2& p) const {
+  if (edges_.empty() || !Finite(p)) return false;
+  const Vec2 slack(kBucketSlackM, kBucketSlackM);
+  if (!Box2{bounds_.min - slack, bounds_.max + slack}.Contains(p)) return false;
+  if (OnBoundaryNear(p)) return true;
+  // Even-odd ray cast towards +x along p's row of cells; a crossing is counted only in the
+  // cell holding its x, so an edge bucketed in several cells counts once.
+  const long cy = Row(p.y());
+  bool inside = false;
+  for (long cx = Column(p.x()); cx < nx_; ++cx) {
+    for (const std::uint32_t* it = CellBegin(cx, cy); it != CellEnd(cx, cy); ++it) {
+      const Segment& e = edges_[*it];
+      if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
+      const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
+      if (x > p.x() && Column(x) == cx) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+template <typename Fn>
+bool RegionIndex::ForEdgesAlong(const Segment& s, Fn&& fn) const {
+  const double x_lo = std::min(s.a.x(), s.b.x()), x_hi = std::max(s.a.x(), s.b.x());
+  const double dx = s.b.x() - s.a.x();
+  const bool steep = std::abs(dx) < 1e-12;
+  for (long cx = Column(x_lo); cx <= Column(x_hi); ++cx) {
+    double y0 = std::min(s.a.y(), s.b.y()), y1 = std::max(s.a.y(), s.b.y());
+    if (!steep) {
+      const double cell_x0 = origin_.x() + static_cast<double>(cx) * cell_;
+      const double xa = std::max(x_lo, cell_x0), xb = std::min(x_hi, cell_x0 + cell_);
+      const double ya = s.a.y() + (xa - s.a.x()) * (s.b.y() - s.a.y()) / dx;
+      const double yb = s.a.y() + (xb - s.a.x()) * (s.b.y() - s.a.y()) / dx;
+      y0 = std::max(y0, std::min(ya, yb)) - kBucketSlackM;
+      y1 = std::min(y1, std::max(ya, yb)) + kBucketSlackM;
+    }
+    for (long cy = Row(y0); cy <= Row(y1); ++cy)
+      for (const std::uint32_t* it = CellBegin(cx, cy); it != CellEnd(cx, cy); ++it)
+        if (!fn(*it)) return false;
+  }
+  return true;
+}
+
+bool RegionIndex::SegmentInside(const Segment& segment) const {
+  const Vec2& a = segment.a;
+  const Vec2& b = segment.b;
+  if (!Contains(a) || !Contains(b)) return false;
+  const double len = (b - a).norm();
+  if (len <= kTouchEpsM) return true;
+  std::vector<double> contacts{0.0, 1.0};
+  std::vector<std::pair<double, double>> along;  // collinear overlaps with boundary edges
+  const double t_eps = kTouchEpsM / len;
+  const bool clear = ForEdgesAlong(segment, [&](std::uint32_t i) {
+    const Segment& e = edges_[i];
+    const double d1 = geometry::Orient(a, b, e.a) / len, d2 = geometry::Orient(a, b, e.b) / len;
+    const bool on1 = std::abs(d1) <= kTouchEpsM, on2 = std::abs(d2) <= kTouchEpsM;
+    if (on1 && on2) {
+      const double t1 = Project(a, b, len, e.a), t2 = Project(a, b, len, e.b);
+      const double lo = std::max(0.0, std::min(t1, t2)), hi = std::min(1.0, std::max(t1, t2));
+      if (lo <= hi + t_eps) {
+        along.emplace_back(lo - t_eps, hi + t_eps);
+        contacts.push_back(lo);
+        contacts.push_back(hi);
+      }
+      return true;
+    }
+    for (const auto& [on, p] : {std::pair{on1, e.a}, std::pair{on2, e.b}}) {
+      const double t = on ? Project(a, b, len, p) : -1.0;
+      if (t >= -t_eps && t <= 1.0 + t_eps) contacts.push_back(std::clamp(t, 0.0, 1.0));
+    }
+    if (on1 || on2 || (d1 > 0) == (d2 > 0)) return true;
+    const double elen = e.Length();
+    const double ea = geometry::Orient(e.a, e.b, a) / elen, eb = geometry::Orient(e.a, e.b, b) / elen;
+    if (std::abs(ea) <= kTouchEpsM || std::abs(eb) <= kTouchEpsM) return true;  // touches at an end
+    return (ea > 0) == (eb > 0);  // opposite sides: a proper crossing
+  });
+  if (!clear) return false;
+  std::sort(contacts.begin(), contacts.end());
+  for (std::size_t k = 0; k + 1 < contacts.size(); ++k) {
+    if ((contacts[k + 1] - contacts[k]) * len <= 1e-12) continue;
+    const double t = 0.5 * (contacts[k] + contacts[k + 1]);
+    const bool on_edge = std::any_of(along.begin(), along.end(), [t](const auto& iv) {
+      return iv.first <= t && t <= iv.second;
+    });
+    if (!on_edge && !Contains(a + t * (b - a))) return false;
+  }
+  return true;
+}
+
+bool RegionIndex::IsAdmissible(const std::vector<Vec2>& path) const {
+  if (path.empty()) return false;
+  if (path.size() == 1) return Contains(path.front());
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    if (!SegmentInside({path[i], path[i + 1]})) return false;
+  return true;
+}
+
+bool SegmentInside(const geometry::MultiPolygon& region, const Segment& segment) {
+  return RegionIndex(region).SegmentInside(segment);
+}
+
+bool IsAdmissible(const geometry::MultiPolygon& region, const std::vector<Vec2>& path) {
+  return RegionIndex(region).IsAdmissible(path);
+}
+
+}  // namespace fleetmap::planner

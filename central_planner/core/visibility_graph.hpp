@@ -1,0 +1,69 @@
+#pragma once
+// The exact shortest-path planner of the safe region (paper section 4, admissible paths): the
+// reduced visibility graph (Lozano-Perez and Wesley 1979; de Berg et al., "Computational
+// Geometry", chapter 15). Shortest paths in a polygonal domain bend only at reflex vertices,
+// so the nodes are the reflex vertices (concave seen from the free side) of the outer rings
+// and holes, and the edges the mutually visible, bitangent node pairs. Queries link start and
+// goal to the nodes they see and run A* (ShortestPath) or one Dijkstra (PathLengths).
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "central_planner/core/path_planner.hpp"
+#include "central_planner/core/segment_inside.hpp"
+
+namespace fleetmap::planner {
+
+// Options of VisibilityGraphPlanner.
+struct VisibilityGraphOptions {
+  // Regions with more vertices than this take their graph nodes from a simplified inner copy
+  // (Douglas-Peucker with simplify_tolerance_m, then eroded by the same distance), so the
+  // graph stays small (ARCHITECTURE.md: 21 s to build on 17k vertices). Visibility is always
+  // tested against the exact region, so paths stay admissible; they may be up to a few
+  // centimetres per corner longer than the exact shortest. Smaller regions use every vertex.
+  std::size_t simplify_above_vertices = 4000;
+  double simplify_tolerance_m = 0.02;
+};
+
+// Visibility-graph planner over one fixed region; const queries are thread-safe.
+class VisibilityGraphPlanner final : public PathPlanner {
+ public:
+  // Builds the graph. Throws std::invalid_argument on a region RegionIndex rejects or on a
+  // negative tolerance.
+  explicit VisibilityGraphPlanner(const geometry::MultiPolygon& safe_region,
+                                  const VisibilityGraphOptions& options = {});
+
+  PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const override;
+  std::vector<double> PathLengths(const geometry::Vec2& from,
+                                  const std::vector<geometry::Vec2>& goals) const override;
+  std::string Name() const override { return "visibility_graph"; }
+
+  std::size_t NodeCount() const { return nodes_.size(); }
+  std::size_t EdgeCount() const { return edge_count_; }
+  const RegionIndex& Index() const { return index_; }
+
+ private:
+  struct Node {
+    geometry::Vec2 p, prev, next;  // the vertex and its ring neighbours
+  };
+  using Link = std::pair<std::size_t, double>;  // node index, length
+
+  void CollectNodes(const geometry::MultiPolygon& source);
+  void BuildEdges();
+  // A shortest path through `node` may arrive from or leave towards `q` only when the line
+  // from q does not enter the obstacle wedge at the node (both ring neighbours on one side).
+  static bool Tangent(const Node& node, const geometry::Vec2& q);
+  std::vector<Link> VisibleNodes(const geometry::Vec2& q) const;
+  // Dijkstra (A* towards `target` when given) from the links of the start.
+  void Search(const std::vector<Link>& start_links, const geometry::Vec2* target,
+              const std::vector<Link>& goal_links, std::vector<double>& dist,
+              std::vector<std::size_t>& parent) const;
+
+  RegionIndex index_;
+  std::vector<Node> nodes_;
+  std::vector<std::vector<Link>> adjacency_;
+  std::size_t edge_count_ = 0;
+};
+
+}  // namespace fleetmap::planner
