@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "shared/common/errors.hpp"
 
@@ -61,9 +62,14 @@ CarmenScan ParseFlaser(const std::vector<std::string>& tok, const std::string& s
   out.pose = {num(0), num(1), num(2)};
   out.odometry = {num(3), num(4), num(5)};
   out.scan.stamp = num(6);
-  out.scan.angle_increment = n > 1 ? options.field_of_view_rad / double(n - 1) : 0.0;
+  out.scan.angle_increment = CarmenAngleIncrement(n, options);
   out.scan.angle_min = -options.field_of_view_rad / 2.0;
   return out;
+}
+
+void CheckFieldOfView(const CarmenReadOptions& options) {
+  if (!(options.field_of_view_rad > 0.0 && options.field_of_view_rad <= 2.0 * 3.14159265358979323846))
+    throw std::invalid_argument("CarmenReadOptions: field_of_view_rad must be in (0, 2 pi]");
 }
 
 // The sensor maximum: the largest reading, when it occurs often (it marks "no return").
@@ -80,8 +86,19 @@ double GuessRangeMax(const std::vector<CarmenScan>& scans) {
 
 }  // namespace
 
+double CarmenAngleIncrement(std::size_t beams, const CarmenReadOptions& options) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  CheckFieldOfView(options);
+  if (options.beam_layout == CarmenBeamLayout::kCarmen) {
+    if (beams == 180) return kDeg;        // a 181-beam sweep without its last beam
+    if (beams == 360) return 0.5 * kDeg;  // a 361-beam sweep without its last beam
+  }
+  return beams > 1 ? options.field_of_view_rad / double(beams - 1) : 0.0;
+}
+
 std::vector<CarmenScan> ParseCarmenLog(const std::string& text, const std::string& source,
                                        const CarmenReadOptions& options) {
+  CheckFieldOfView(options);
   std::vector<CarmenScan> scans;
   std::istringstream in(text);
   std::string line;

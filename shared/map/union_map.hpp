@@ -4,6 +4,15 @@
 // of unexplored space). A FREE edge of one region that another region covers is no longer
 // free. CGAL (exact kernel, Polygon_set_2) lives only in union_map.cpp behind this plain-double
 // API (ARCHITECTURE.md "CGAL 5.5 ... what was measured here").
+//
+// How it works: Add() validates and queues. The next query joins the queue, max_batch regions
+// at a time, into the exact union (member Polygon_set_2::join over the batch), labels every
+// union boundary edge by the input edges it lies on (CGAL::box_intersection_d and an exact
+// on-segment test: FULL if any containing edge is FULL, else FREE), rounds to doubles,
+// merges nearly collinear vertices, cleans the rings with Clipper so every ring is simple, and
+// rebuilds the exact union from the cleaned rings. The cleaned labelled boundary is the input
+// of the next batch, so the map's size follows the building, not the number of observations.
+// Not thread-safe: queries are const but may integrate queued regions.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -21,6 +30,10 @@ struct UnionMapOptions {
   double simplify_tolerance_m = 0.01;
   // Regions are joined in batches; Add() only queues, the join happens on the next query.
   std::size_t max_batch = 64;
+  // Rings (pockets, slivers) with less area than this are dropped after rounding.
+  double min_ring_area_m2 = 1e-4;
+  // A free chain keeps the id of the previous query's chain whose two ends lie this close.
+  double id_match_tolerance_m = 0.02;
 };
 
 // A maximal FREE part of the union's boundary (consecutive free boundary edges form one
@@ -35,8 +48,23 @@ struct FreeEdge {
 
 enum class AddStatus : std::uint8_t { kAdded, kInvalidPolygon, kEmpty };
 
+const char* ToString(AddStatus status);
+
+// Counters and timings of the integration, for benchmarks and tests.
+struct UnionMapStats {
+  std::size_t batches = 0;           // joins performed
+  std::size_t last_exact_vertices = 0;  // vertices of the last exact union, before cleaning
+  std::size_t vertices = 0;          // vertices of the cleaned union
+  std::size_t unlabelled_pieces = 0;  // boundary pieces no input edge covered (expect 0)
+  double join_ms = 0.0;              // cumulative time in Polygon_set_2::join
+  double label_ms = 0.0;             // cumulative time labelling the exact boundary
+  double clean_ms = 0.0;             // cumulative time rounding, simplifying, cleaning
+  double rebuild_ms = 0.0;           // cumulative time rebuilding the exact set
+};
+
 class UnionMap {
  public:
+  // Throws std::invalid_argument on negative or non-finite options or max_batch 0.
   explicit UnionMap(UnionMapOptions options = {});
   ~UnionMap();
   UnionMap(UnionMap&&) noexcept;
@@ -50,11 +78,22 @@ class UnionMap {
   const geometry::MultiPolygon& Explored() const;
   // The union boundary with one label per edge (the labelled form of Explored()).
   const std::vector<geometry::LabelledPolygon>& Labelled() const;
+  // Per polygon of Explored(): the robot whose regions contributed most of its boundary.
+  const std::vector<std::uint32_t>& PolygonRobots() const;
   // FREE chains at least min_free_edge_m long.
   const std::vector<FreeEdge>& FreeEdges() const;
+  // FREE chains shorter than min_free_edge_m (for the termination report: "too small").
+  const std::vector<FreeEdge>& ShortFreeEdges() const;
   std::vector<geometry::Segment> FullEdges() const;
   double ExploredArea() const;
+  // Regions accepted by Add(), integrated or still queued.
   std::size_t RegionCount() const;
+  // Regions queued and not yet joined.
+  std::size_t PendingCount() const;
+  // Integrates the queue now (every query does this implicitly).
+  void Flush() const;
+  const UnionMapStats& Stats() const;
+  const UnionMapOptions& options() const;
 
  private:
   struct Impl;

@@ -26,6 +26,10 @@
 // (3) each refined pose is scored by the exact two-sided H and the lowest wins.
 // Measured (Release, one core): 0.7 ms median per match for a 180-beam Intel scan against the
 // previous scan, 1.1 ms for a 360-beam FR079 scan.
+// Accuracy on real logs (consecutive pairs, guess off by up to 0.2 m and 5 degrees): 2.2 cm
+// (Intel) and 1.9 cm (FR079) median from the logged corrected poses, yet three matches
+// (i-2 -> i-1 -> i against i-2 -> i) close their loop to 0.7 and 0.3 cm: most of the former is
+// the logged poses' own error (evidence in tests/unit/perception/scan_matcher_test.cpp).
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>

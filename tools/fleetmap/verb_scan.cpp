@@ -3,6 +3,8 @@
 // "Command-line and output contract". Every scan is line-fitted; every consecutive pair is
 // matched, the model being the previous scan placed by its logged pose and the guess the
 // current logged pose perturbed (seeded); the error is the matched pose against the logged one.
+// As that error also holds the logged poses' own error, a reference-free figure is added: the
+// loop closure of three matches, (i-2 -> i-1) then (i-1 -> i) against a direct (i-2 -> i).
 // Writes DIR/scan_metrics.json, DIR/scan_first.svg, DIR/trajectory.svg, DIR/match_errors.svg.
 #include <spdlog/spdlog.h>
 
@@ -45,6 +47,7 @@ struct ScanArgs {
   std::uint64_t seed = 1;
   double perturb_m = 0.2;
   double perturb_deg = 5.0;
+  std::string beam_layout = "carmen";  // io::CarmenBeamLayout: carmen | span
 };
 
 struct Quantiles {
@@ -93,6 +96,7 @@ FitStats FitAll(const Log& log) {
 
 struct MatchStats {
   std::vector<double> error_m, error_rad, ms;
+  std::vector<double> closure_m, closure_rad;  // per triple whose three matches are ok
   std::vector<Pose2> matched;  // per pair (not chained)
   std::map<std::string, std::size_t> refused;
 };
@@ -111,22 +115,48 @@ std::vector<Vec2> ToWorld(const std::vector<Vec2>& pts, const Pose2& pose) {
   return out;
 }
 
+perception::MatchResult MatchTo(const perception::ScanMatcher& matcher, const io::CarmenScan& model_scan,
+                                const io::CarmenScan& scan, const Pose2& guess) {
+  return matcher.Match(scan.scan.ReturnPoints(), ToWorld(model_scan.scan.ReturnPoints(), model_scan.pose), guess);
+}
+
+// Loop closure at scan i (i >= 2): A = (i-2 -> i-1) and B = (i-1 -> i) from the pair matches,
+// C = (i-2 -> i) matched here, each relative to its model's logged pose; C^-1 A B is the
+// matcher's own inconsistency, whatever the logged poses' error.
+void AddClosure(const perception::ScanMatcher& matcher, const Log& log, std::size_t i,
+                const std::vector<perception::MatchResult>& pairs, const ScanArgs& args, Rng& rng,
+                MatchStats* stats) {
+  const perception::MatchResult& a = pairs[i - 2];
+  const perception::MatchResult& b = pairs[i - 1];
+  const Pose2 guess = Perturb(log[i].pose, args.perturb_m, args.perturb_deg * std::numbers::pi / 180, rng);
+  const perception::MatchResult c = MatchTo(matcher, log[i - 2], log[i], guess);
+  if (!a.ok() || !b.ok() || !c.ok()) return;
+  const Pose2 loop = geometry::Between(geometry::Between(log[i - 2].pose, c.pose),
+                                       geometry::Between(log[i - 2].pose, a.pose)
+                                           .Compose(geometry::Between(log[i - 1].pose, b.pose)));
+  stats->closure_m.push_back(std::hypot(loop.x, loop.y));
+  stats->closure_rad.push_back(std::abs(geometry::NormalizeAngle(loop.theta)));
+}
+
 MatchStats MatchPairs(const Log& log, const ScanArgs& args) {
   const perception::ScanMatcher matcher;
-  Rng rng = MakeRng(args.seed, 33);
+  Rng rng = MakeRng(args.seed, 33), closure_rng = MakeRng(args.seed, 34);
   MatchStats stats;
+  std::vector<perception::MatchResult> results;
   const std::size_t pairs = log.size() - 1;
   for (std::size_t i = 1; i < log.size(); ++i) {
-    const auto model = ToWorld(log[i - 1].scan.ReturnPoints(), log[i - 1].pose);
-    const auto scan = log[i].scan.ReturnPoints();
     const Pose2 guess = Perturb(log[i].pose, args.perturb_m, args.perturb_deg * std::numbers::pi / 180, rng);
+    const auto scan = log[i].scan.ReturnPoints();
+    const auto model = ToWorld(log[i - 1].scan.ReturnPoints(), log[i - 1].pose);
     const auto t0 = Clock::now();
     const perception::MatchResult r = matcher.Match(scan, model, guess);
     stats.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (!r.ok()) ++stats.refused[perception::ToString(r.status)];
+    results.push_back(r);
     stats.matched.push_back(r.pose);
     stats.error_m.push_back(std::hypot(r.pose.x - log[i].pose.x, r.pose.y - log[i].pose.y));
     stats.error_rad.push_back(std::abs(geometry::NormalizeAngle(r.pose.theta - log[i].pose.theta)));
+    if (i >= 2) AddClosure(matcher, log, i, results, args, closure_rng, &stats);
     if (i * 10 / pairs > (i - 1) * 10 / pairs)
       spdlog::info("scan: matched {}/{} pairs ({}%)", i, pairs, 100 * i / pairs);
   }
@@ -153,6 +183,9 @@ nlohmann::json MetricsJson(const ScanArgs& args, const Log& log, const FitStats&
           {"rms_residual_m", fit.rms_residual_m},
           {"match_error_m", ToJson(Summarise(m.error_m))},
           {"match_error_rad", ToJson(Summarise(m.error_rad))},
+          {"match_closure_m", ToJson(Summarise(m.closure_m))},
+          {"match_closure_rad", ToJson(Summarise(m.closure_rad))},
+          {"match_closures", m.closure_m.size()},
           {"fit_scans_per_s", fit.scans_per_s},
           {"match_ms", ToJson(Summarise(m.ms), false)},
           {"refused", refused}};
@@ -270,6 +303,8 @@ int RunScan(const ScanArgs& args) {
     throw ConfigError("--perturb-m and --perturb-deg must be >= 0");
   io::CarmenReadOptions read;
   read.max_scans = args.max_scans;
+  if (args.beam_layout == "span") read.beam_layout = io::CarmenBeamLayout::kSpanFieldOfView;
+  else if (args.beam_layout != "carmen") throw ConfigError("--beam-layout must be 'carmen' or 'span'");
   const Log log = io::ReadCarmenLog(args.log_path, read);
   if (log.size() < 2) throw InputError(args.log_path, "need at least two FLASER scans to match");
   PrepareOutDir(args.out_dir);
@@ -286,6 +321,9 @@ int RunScan(const ScanArgs& args) {
                double(metrics["match_error_m"]["median"]),
                double(metrics["match_error_rad"]["median"]) * 180 / std::numbers::pi,
                double(metrics["match_ms"]["median"]));
+  spdlog::info("scan: loop closure of three matches median {:.4f} m, {:.3f} deg (reference-free)",
+               double(metrics["match_closure_m"]["median"]),
+               double(metrics["match_closure_rad"]["median"]) * 180 / std::numbers::pi);
   spdlog::info("scan: wrote {}", OutPath(args, "scan_metrics.json"));
   return 0;
 }
@@ -302,6 +340,8 @@ void AddScanVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--seed", args->seed, "seed of the initial-guess perturbation")->capture_default_str();
   cmd->add_option("--perturb-m", args->perturb_m, "largest guess offset, metres")->capture_default_str();
   cmd->add_option("--perturb-deg", args->perturb_deg, "largest guess rotation, degrees")->capture_default_str();
+  cmd->add_option("--beam-layout", args->beam_layout,
+                  "FLASER beam angles: carmen (CARMEN's SICK steps) or span (fov/(n-1))")->capture_default_str();
   cmd->callback([&run, args] { run = [args] { return RunScan(*args); }; });
 }
 

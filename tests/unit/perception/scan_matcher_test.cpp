@@ -213,13 +213,26 @@ double Quantile(std::vector<double> v, double q) {
 // pose; guess = the current logged pose perturbed by up to 0.2 m and 5 degrees; error = match
 // vs logged pose. The logged poses are themselves a few cm off (Kuemmerle et al. 2009): the
 // matched pose scores a lower partial Hausdorff distance than the logged one in most pairs,
-// which is asserted too, so the error medians partly measure the reference.
-void CheckRealLog(const std::string& name, std::size_t stride, double max_median_m) {
+// which is asserted too, so the error medians partly measure the reference. What does not
+// depend on the reference is asserted as well: the loop closure of three matches, (i-2 -> i-1)
+// then (i-1 -> i) against (i-2 -> i) directly, each relative to its model's logged pose.
+struct RealLogLimits {
+  double max_median_m;          // against the logged poses
+  double max_closure_median_m;  // reference-free
+};
+
+MatchResult MatchToScan(const ScanMatcher& matcher, const io::CarmenScan& model, const io::CarmenScan& scan,
+                        Rng& rng) {
+  return matcher.Match(scan.scan.ReturnPoints(), ToWorld(model.scan.ReturnPoints(), model.pose),
+                       Perturb(scan.pose, 0.2, 5 * kDeg, rng));
+}
+
+void CheckRealLog(const std::string& name, std::size_t stride, const RealLogLimits& limits) {
   const auto log = io::ReadCarmenLog(std::string(FLEETMAP_TEST_DATA_DIR) + "/laser/" + name);
   ASSERT_GT(log.size(), 100u);
-  Rng rng = MakeRng(2026, stride);
+  Rng rng = MakeRng(2026, stride), closure_rng = MakeRng(2027, stride);
   const ScanMatcher matcher;
-  std::vector<double> et, er;
+  std::vector<double> et, er, closure;
   std::size_t refused = 0, better = 0;
   for (std::size_t i = 1; i < log.size(); i += stride) {
     const Points model = ToWorld(log[i - 1].scan.ReturnPoints(), log[i - 1].pose);
@@ -229,23 +242,38 @@ void CheckRealLog(const std::string& name, std::size_t stride, double max_median
     if (r.score.score_m <= matcher.Evaluate(scan, model, log[i].pose).score_m + 1e-6) ++better;
     et.push_back(TransError(r.pose, log[i].pose));
     er.push_back(RotError(r.pose, log[i].pose));
+    if (i < 2) continue;
+    const MatchResult a = MatchToScan(matcher, log[i - 2], log[i - 1], closure_rng);
+    const MatchResult c = MatchToScan(matcher, log[i - 2], log[i], closure_rng);
+    if (!a.ok() || !r.ok() || !c.ok()) continue;
+    const Pose2 ab = geometry::Between(log[i - 2].pose, a.pose).Compose(geometry::Between(log[i - 1].pose, r.pose));
+    closure.push_back(TransError(ab, geometry::Between(log[i - 2].pose, c.pose)));
   }
   std::cout << name << ": pairs " << et.size() << " refused " << refused << " H<=H(logged) "
             << better << " | trans median " << Quantile(et, 0.5) << " p90 " << Quantile(et, 0.9)
             << " max " << Quantile(et, 1.0) << " m | rot median " << Quantile(er, 0.5) / kDeg
-            << " p90 " << Quantile(er, 0.9) / kDeg << " max " << Quantile(er, 1.0) / kDeg << " deg\n";
-  EXPECT_LE(Quantile(et, 0.5), max_median_m);
+            << " p90 " << Quantile(er, 0.9) / kDeg << " max " << Quantile(er, 1.0) / kDeg
+            << " deg | closure median " << Quantile(closure, 0.5) << " p90 " << Quantile(closure, 0.9) << " m\n";
+  EXPECT_LE(Quantile(et, 0.5), limits.max_median_m);
   EXPECT_LE(Quantile(er, 0.5), 0.5 * kDeg);
   EXPECT_LT(double(refused), 0.05 * double(et.size()));
   EXPECT_GT(double(better), 0.9 * double(et.size()));
+  ASSERT_GT(double(closure.size()), 0.9 * double(et.size()));
+  EXPECT_LE(Quantile(closure, 0.5), limits.max_closure_median_m);
 }
 
-// Intel: 910 scans about 0.7 m and 20 degrees apart. Its median sits at 2.2-2.3 cm whatever the
-// matcher's settings (kernel, normal radius, point-to-point, range cut, symmetric matching were
-// tried), so the 2 cm target is asserted with a 0.5 cm allowance for the reference.
-TEST(ScanMatcherRealDataTest, IntelConsecutivePairs) { CheckRealLog("intel-corrected.log.gz", 3, 0.025); }
+// Intel: 910 scans about 0.7 m and 20 degrees apart. Its median against the logged poses sits
+// at 2.2 cm whatever the matcher's settings (truncation 0.15-0.5 m, kernel 1-10 cm, normal
+// radius 0.15-0.4 m, point-to-point, range cut, symmetric matching: all within +-0.1 cm),
+// while three matches close their loop to 0.7 cm (median) and the pair errors' lag-1
+// autocorrelation is negative (-0.24 to -0.30), the mark of per-pose noise in the reference
+// being differenced. So the 2 cm target is asserted with a 0.5 cm allowance for the
+// reference, and the matcher's own precision by the closure.
+TEST(ScanMatcherRealDataTest, IntelConsecutivePairs) {
+  CheckRealLog("intel-corrected.log.gz", 3, {0.025, 0.01});
+}
 TEST(ScanMatcherRealDataTest, Freiburg079ConsecutivePairs) {
-  CheckRealLog("freiburg-079-corrected.log.gz", 12, 0.02);
+  CheckRealLog("freiburg-079-corrected.log.gz", 12, {0.02, 0.005});
 }
 
 }  // namespace

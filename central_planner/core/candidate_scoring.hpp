@@ -1,0 +1,62 @@
+#pragma once
+// Step 1 of the paper's two-step evaluation (section 3), shared by SELECT_NEW_POS and the
+// baseline strategies: sample the candidates (RDN_SAMPLE), get every admissible path length s
+// from the robot in one PathPlanner::PathLengths call, and fill the terms of equation 1 known
+// from where the robot stands: s, s_v and l_v of the closest free edge, the rotation theta,
+// the robot's Gamma and d_l. Then, for the few that go on, the admissible path itself.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "central_planner/core/candidate_sampler.hpp"
+#include "central_planner/core/utility.hpp"
+
+namespace fleetmap::planner {
+
+// One candidate with its terms and scores.
+struct ScoredCandidate {
+  Candidate candidate;
+  UtilityTerms terms;
+  std::uint64_t closest_edge_id = 0;  // the free edge whose s_v and l_v are in terms
+  double log_t_step1 = -std::numeric_limits<double>::infinity();
+  // What the selection maximises: log T with the perceptual terms (paper) or a baseline's score.
+  double score = -std::numeric_limits<double>::infinity();
+  std::vector<geometry::Vec2> path;  // the admissible path from the robot, once attached
+};
+
+struct GeometricScoring {
+  // The reachable candidates (finite s), best log_t_step1 first; ties keep sampling order.
+  std::vector<ScoredCandidate> candidates;
+  SampleStats stats;
+  std::size_t unreachable = 0;  // valid candidates without an admissible path length
+};
+
+// Distance from p to the closest free edge of the scene and that edge's index (nullopt when
+// the scene has no free edge with at least 2 points).
+struct ClosestEdge {
+  std::size_t index = 0;
+  double distance_m = 0.0;
+};
+std::optional<ClosestEdge> ClosestFreeEdge(const std::vector<map::FreeEdge>& edges,
+                                           const geometry::Vec2& p);
+
+// The heading the robot should have on arrival: facing the target for a limited field of
+// view; none (arrive as the path leads) for an omnidirectional sensor.
+std::optional<double> GoalHeading(const SensorModel& sensor, const Candidate& candidate);
+
+// Samples and scores step 1. Throws std::invalid_argument on bad options.
+GeometricScoring ScoreGeometric(const SelectionScene& scene, const SceneIndex& index,
+                                const RobotContext& robot, const SensorModel& sensor,
+                                const SamplerOptions& sampler, const UtilityOptions& utility,
+                                Rng& rng);
+
+// Plans the admissible path to the candidate (PathPlanner::ShortestPath); on success stores
+// it, sets s to its length and theta to the turning along it (utility.hpp PathRotation), sets
+// the arrival heading for an omnidirectional sensor, recomputes log_t_step1 (not score) and
+// returns true.
+bool AttachPath(const SelectionScene& scene, const RobotContext& robot, const SensorModel& sensor,
+                const UtilityOptions& utility, ScoredCandidate& candidate);
+
+}  // namespace fleetmap::planner

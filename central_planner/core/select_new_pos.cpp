@@ -1,0 +1,184 @@
+#include "central_planner/core/select_new_pos.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fleetmap::planner {
+namespace {
+
+std::string RejectSummary(const SampleStats& s, std::size_t edges) {
+  std::ostringstream out;
+  out << s.drawn << " draws near " << edges << " free edge(s): " << s.outside_safe_region
+      << " outside the safe region, " << s.near_wall << " too close to a full edge, "
+      << s.edge_not_visible << " not seeing their free edge";
+  return out.str();
+}
+
+SelectResult Failure(SelectStatus status, std::string reason, const GeometricScoring& scoring) {
+  SelectResult out;
+  out.status = status;
+  out.reason = std::move(reason);
+  out.sampled = scoring.stats.drawn;
+  out.valid = scoring.stats.kept;
+  out.scored = scoring.candidates.size();
+  return out;
+}
+
+// Step 2: the perceptual terms for each of the m best, then log T in full.
+void AddPerception(const SelectionScene& scene, const SceneIndex& index,
+                   const SelectOptions& options, const GlimpseFn& glimpse,
+                   std::vector<ScoredCandidate>& best, double& glimpse_distance) {
+  std::vector<BoundaryFeature> features;
+  if (options.mode == PerceptionMode::kPredicted) {
+    features = BoundaryFeatures(scene.labelled, options.prediction);
+  }
+  for (ScoredCandidate& c : best) {
+    if (options.mode == PerceptionMode::kPredicted) {
+      const PredictedPerception seen =
+          PredictPerception(c.candidate.pose, scene.landmarks, features, index.boundary,
+                            options.sensor, options.prediction);
+      c.terms.p = seen.p;
+      c.terms.n_e = seen.NE();
+    } else {
+      const GlimpseResult seen = glimpse(c.candidate.pose);
+      glimpse_distance += std::max(0.0, seen.travelled_m);
+      if (!seen.reached) {
+        c.score = -std::numeric_limits<double>::infinity();
+        continue;
+      }
+      c.terms.p = seen.p;
+      c.terms.n_e = seen.n_e;
+    }
+    c.score = LogUtility(c.terms, options.utility);
+  }
+}
+
+// MAXIMIZE(T, L_q) over the step-2 candidates; ties keep the step-1 order.
+SelectResult Maximize(const std::vector<ScoredCandidate>& best, const GeometricScoring& scoring,
+                      const SelectOptions& options) {
+  const auto winner = std::max_element(
+      best.begin(), best.end(),
+      [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score < b.score; });
+  if (!std::isfinite(winner->score)) {
+    return Failure(SelectStatus::kNoValidCandidate,
+                   "no glimpse position of the m best was reached", scoring);
+  }
+  return MakeSelected(*winner, scoring, options);
+}
+
+}  // namespace
+
+const char* ToString(SelectStatus status) {
+  switch (status) {
+    case SelectStatus::kSelected:
+      return "selected";
+    case SelectStatus::kNoFreeEdge:
+      return "no_free_edge";
+    case SelectStatus::kNoValidCandidate:
+      return "no_valid_candidate";
+    case SelectStatus::kNoAdmissiblePath:
+      return "no_admissible_path";
+  }
+  return "unknown";
+}
+
+const char* ToString(PerceptionMode mode) {
+  return mode == PerceptionMode::kGlimpse ? "glimpse" : "predicted";
+}
+
+void Validate(const SelectOptions& options) {
+  Validate(options.sensor);
+  Validate(options.sampler);
+  Validate(options.utility);
+  Validate(options.prediction);
+  if (options.m_best == 0) throw std::invalid_argument("selection: m_best must be >= 1");
+}
+
+SelectStatus Step1Outcome(const SelectionScene& scene, const GeometricScoring& scoring,
+                          std::string& reason) {
+  if (scene.free_edges.empty()) {
+    reason = "no free edge left";
+    return SelectStatus::kNoFreeEdge;
+  }
+  if (scoring.stats.kept == 0) {
+    reason = "no valid candidate: " + RejectSummary(scoring.stats, scene.free_edges.size());
+    return SelectStatus::kNoValidCandidate;
+  }
+  if (scoring.candidates.empty()) {
+    reason = "no admissible path to any of " + std::to_string(scoring.stats.kept) +
+             " valid candidate(s)";
+    return SelectStatus::kNoAdmissiblePath;
+  }
+  return SelectStatus::kSelected;
+}
+
+std::vector<ScoredCandidate> TakeWithPaths(const SelectionScene& scene, const RobotContext& robot,
+                                           const SelectOptions& options,
+                                           const std::vector<ScoredCandidate>& ranked,
+                                           std::size_t count) {
+  std::vector<ScoredCandidate> out;
+  for (const ScoredCandidate& c : ranked) {
+    if (out.size() >= count) break;
+    ScoredCandidate copy = c;
+    if (AttachPath(scene, robot, options.sensor, options.utility, copy)) {
+      out.push_back(std::move(copy));
+    }
+  }
+  return out;
+}
+
+SelectResult MakeSelected(const ScoredCandidate& best, const GeometricScoring& scoring,
+                          const SelectOptions& options) {
+  SelectResult out;
+  out.status = SelectStatus::kSelected;
+  out.pose = best.candidate.pose;
+  out.terms = best.terms;
+  out.log_t = LogUtility(best.terms, options.utility);
+  out.score = best.score;
+  out.free_edge_id = best.closest_edge_id;
+  out.sampled_edge_id = best.candidate.edge_id;
+  out.path = best.path;
+  out.sampled = scoring.stats.drawn;
+  out.valid = scoring.stats.kept;
+  out.scored = scoring.candidates.size();
+  std::ostringstream reason;
+  reason << "best of " << out.scored << " scored candidate(s), log T = " << out.log_t;
+  out.reason = reason.str();
+  return out;
+}
+
+SelectResult SelectNewPos(const SelectionScene& scene, const RobotContext& robot,
+                          const SelectOptions& options, Rng& rng, const GlimpseFn& glimpse) {
+  Validate(options);
+  if (options.mode == PerceptionMode::kGlimpse && !glimpse) {
+    throw std::invalid_argument("selection: glimpse mode needs a glimpse callback");
+  }
+  const SceneIndex index = BuildSceneIndex(scene.explored, scene.full_edges);
+  const GeometricScoring scoring =
+      ScoreGeometric(scene, index, robot, options.sensor, options.sampler, options.utility, rng);
+  std::string reason;
+  const SelectStatus step1 = Step1Outcome(scene, scoring, reason);
+  if (step1 != SelectStatus::kSelected) return Failure(step1, reason, scoring);
+  std::vector<ScoredCandidate> best =
+      TakeWithPaths(scene, robot, options, scoring.candidates, options.m_best);
+  if (best.empty()) {
+    return Failure(SelectStatus::kNoAdmissiblePath,
+                   "the planner found no admissible path to any scored candidate", scoring);
+  }
+  std::stable_sort(best.begin(), best.end(),
+                   [](const ScoredCandidate& a, const ScoredCandidate& b) {
+                     return a.log_t_step1 > b.log_t_step1;
+                   });
+  for (ScoredCandidate& c : best) c.score = c.log_t_step1;
+  std::vector<ScoredCandidate> step1_best = best;
+  double glimpse_distance = 0.0;
+  AddPerception(scene, index, options, glimpse, best, glimpse_distance);
+  SelectResult out = Maximize(best, scoring, options);
+  out.step1_best = std::move(step1_best);
+  out.glimpse_distance_m = glimpse_distance;
+  return out;
+}
+
+}  // namespace fleetmap::planner

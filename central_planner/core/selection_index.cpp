@@ -1,0 +1,126 @@
+#include "central_planner/core/selection_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace fleetmap::planner {
+namespace {
+
+constexpr double kMaxCells = 1 << 20;
+
+geometry::Box2 SegmentBox(const geometry::Segment& s) {
+  geometry::Box2 box = geometry::Box2::Empty();
+  box.Expand(s.a);
+  box.Expand(s.b);
+  return box;
+}
+
+bool BoxesMeet(const geometry::Box2& a, const geometry::Box2& b) {
+  return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
+         b.min.y() <= a.max.y();
+}
+
+}  // namespace
+
+SegmentIndex::SegmentIndex(std::vector<geometry::Segment> segments, double cell_m)
+    : segments_(std::move(segments)), bounds_(geometry::Box2::Empty()), cell_(cell_m) {
+  if (!(cell_m > 0.0) || !std::isfinite(cell_m)) {
+    throw std::invalid_argument("SegmentIndex: cell_m must be finite and > 0");
+  }
+  for (const geometry::Segment& s : segments_) {
+    if (!s.a.allFinite() || !s.b.allFinite()) {
+      throw std::invalid_argument("SegmentIndex: non-finite segment");
+    }
+    bounds_.Expand(SegmentBox(s));
+  }
+  if (segments_.empty()) {
+    bounds_ = geometry::Box2{};
+  }
+  while ((bounds_.Width() / cell_ + 1.0) * (bounds_.Height() / cell_ + 1.0) > kMaxCells) {
+    cell_ *= 2.0;
+  }
+  cols_ = static_cast<int>(std::floor(bounds_.Width() / cell_)) + 1;
+  rows_ = static_cast<int>(std::floor(bounds_.Height() / cell_)) + 1;
+  cells_.assign(static_cast<std::size_t>(cols_) * rows_, {});
+  for (std::uint32_t i = 0; i < segments_.size(); ++i) {
+    int c0, r0, c1, r1;
+    CellRange(SegmentBox(segments_[i]), c0, r0, c1, r1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) cells_[Cell(c, r)].push_back(i);
+    }
+  }
+}
+
+void SegmentIndex::CellRange(const geometry::Box2& box, int& c0, int& r0, int& c1, int& r1) const {
+  auto clamp_col = [&](double x) {
+    return std::clamp(static_cast<int>(std::floor((x - bounds_.min.x()) / cell_)), 0, cols_ - 1);
+  };
+  auto clamp_row = [&](double y) {
+    return std::clamp(static_cast<int>(std::floor((y - bounds_.min.y()) / cell_)), 0, rows_ - 1);
+  };
+  c0 = clamp_col(box.min.x());
+  c1 = clamp_col(box.max.x());
+  r0 = clamp_row(box.min.y());
+  r1 = clamp_row(box.max.y());
+}
+
+std::vector<std::uint32_t> SegmentIndex::Query(const geometry::Box2& box) const {
+  std::vector<std::uint32_t> out;
+  if (segments_.empty() || box.IsEmpty() || !BoxesMeet(box, bounds_)) return out;
+  int c0, r0, c1, r1;
+  CellRange(box, c0, r0, c1, r1);
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      for (std::uint32_t i : cells_[Cell(c, r)]) {
+        if (BoxesMeet(box, SegmentBox(segments_[i]))) out.push_back(i);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+bool SegmentIndex::Clear(const geometry::Vec2& a, const geometry::Vec2& b) const {
+  const geometry::Segment query{a, b};
+  for (std::uint32_t i : Query(SegmentBox(query))) {
+    if (geometry::SegmentsIntersect(query, segments_[i])) return false;
+  }
+  return true;
+}
+
+double SegmentIndex::Distance(const geometry::Vec2& p, double cap) const {
+  geometry::Box2 box{p - geometry::Vec2(cap, cap), p + geometry::Vec2(cap, cap)};
+  double best = cap;
+  for (std::uint32_t i : Query(box)) {
+    best = std::min(best, geometry::DistanceToSegment(p, segments_[i]));
+  }
+  return best;
+}
+
+std::vector<geometry::Segment> BoundarySegments(const geometry::MultiPolygon& polygons) {
+  std::vector<geometry::Segment> out;
+  auto add_ring = [&](const geometry::Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) out.push_back(geometry::Edge(ring, i));
+  };
+  for (const geometry::Polygon& p : polygons) {
+    add_ring(p.outer);
+    for (const geometry::Ring& h : p.holes) add_ring(h);
+  }
+  return out;
+}
+
+SceneIndex BuildSceneIndex(const geometry::MultiPolygon& explored,
+                           const std::vector<geometry::Segment>& full_edges) {
+  return SceneIndex{SegmentIndex(BoundarySegments(explored)), SegmentIndex(full_edges)};
+}
+
+geometry::Vec2 PullBack(const geometry::Vec2& from, const geometry::Vec2& to, double back_m) {
+  const geometry::Vec2 d = to - from;
+  const double len = d.norm();
+  if (len <= back_m) return from;
+  return to - d * (back_m / len);
+}
+
+}  // namespace fleetmap::planner
