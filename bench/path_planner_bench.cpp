@@ -1,13 +1,16 @@
 // Side-by-side benchmark of the admissible-path planners (issue 3, section 2) on KTH floor
 // plans (Aydemir et al., IROS 2012): safe region C_r- of the reachable free space, then for N
 // seeded start/goal pairs the visibility graph, OMPL RRTConnect and OMPL PRM* (both with the
-// exact motion validator). Prints a Markdown table; no asserts.
+// exact motion validator). Prints a Markdown table, then one row per world for PathLengths from
+// one start to 240 goals (the SELECT_NEW_POS workload); no asserts.
 //
 // usage: path_planner_bench [PAIRS=50] [OMPL_TIME_LIMIT_S=0.05] [WORLD...]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -75,6 +78,35 @@ void Print(const std::string& world, std::size_t vertices, const fp::VisibilityG
   }
 }
 
+// One start to kGoals goals, as SELECT_NEW_POS calls it (about 240 candidates per decision),
+// for kStarts seeded starts; also the largest difference to ShortestPath on the first start.
+void BenchPathLengths(const std::string& name, const fp::VisibilityGraphPlanner& graph,
+                      const fp::RegionIndex& index) {
+  constexpr std::size_t kGoals = 240, kStarts = 20;
+  const std::vector<Vec2> starts = Points(index, kStarts, 7);
+  std::vector<double> ms;
+  double max_diff = 0.0;
+  int reachable = 0;
+  for (std::size_t s = 0; s < kStarts; ++s) {
+    const std::vector<Vec2> goals = Points(index, kGoals, 100 + s);
+    const auto t0 = Clock::now();
+    const std::vector<double> lengths = graph.PathLengths(starts[s], goals);
+    ms.push_back(Ms(t0));
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      reachable += std::isfinite(lengths[g]);
+      if (s != 0) continue;
+      const fp::PathResult r = graph.ShortestPath(starts[s], goals[g]);
+      const double want = r.ok() ? r.length_m : std::numeric_limits<double>::infinity();
+      const double diff = std::isinf(want) && std::isinf(lengths[g]) ? 0.0 : std::abs(want - lengths[g]);
+      max_diff = std::max(max_diff, diff);
+    }
+  }
+  std::printf("| %s | PathLengths to %zu goals x %zu starts | median %.3f ms | p90 %.3f ms | "
+              "reachable %d/%zu | max diff to ShortestPath %.2e m |\n",
+              name.c_str(), kGoals, kStarts, Quantile(ms, 0.5), Quantile(ms, 0.9), reachable,
+              kGoals * kStarts, max_diff);
+}
+
 void BenchWorld(const std::string& path, std::size_t pairs, double time_limit) {
   const auto world = fleetmap::world::LoadWorld(path);
   const auto starts = fleetmap::world::PickStartPoses(world, 1, kRadius, 1);
@@ -123,10 +155,7 @@ void BenchWorld(const std::string& path, std::size_t pairs, double time_limit) {
   }
   const std::string name = path.substr(path.find_last_of('/') + 1);
   Print(name, VertexCount(region), graph, rows, pairs);
-  // One Dijkstra to many goals, as SELECT_NEW_POS uses it.
-  t0 = Clock::now();
-  const auto lengths = graph.PathLengths(points[0], std::vector<Vec2>(points.begin() + 1, points.begin() + 51));
-  std::printf("| %s | PathLengths to %zu goals: %.2f ms |\n", name.c_str(), lengths.size(), Ms(t0));
+  BenchPathLengths(name, graph, index);
 }
 
 }  // namespace

@@ -19,6 +19,11 @@ namespace {
 // border are always found from both sides.
 constexpr double kBucketSlackM = 1e-6;
 
+// geometry::Orient, inlined for the query loops (same expression, so the same value).
+inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
 bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 Box2 SlackBox(const Segment& e) {
@@ -71,24 +76,8 @@ RegionIndex::RegionIndex(const geometry::MultiPolygon& region) {
     for_cells(edges_[i], [&](std::size_t c) { items_[counts[c]++] = i; });
 }
 
-long RegionIndex::Column(double x) const {
-  return std::clamp(static_cast<long>(std::floor((x - origin_.x()) / cell_)), 0L, nx_ - 1);
-}
-
-long RegionIndex::Row(double y) const {
-  return std::clamp(static_cast<long>(std::floor((y - origin_.y()) / cell_)), 0L, ny_ - 1);
-}
-
 RegionIndex::CellRange RegionIndex::RangeOf(const Box2& box) const {
   return {Column(box.min.x()), Column(box.max.x()), Row(box.min.y()), Row(box.max.y())};
-}
-
-const std::uint32_t* RegionIndex::CellBegin(long cx, long cy) const {
-  return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx)];
-}
-
-const std::uint32_t* RegionIndex::CellEnd(long cx, long cy) const {
-  return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx) + 1];
 }
 
 bool RegionIndex::OnBoundaryNear(const Vec2& p) const {
@@ -108,7 +97,7 @@ bool RegionIndex::Contains(const Vec2& p) const {
   const long cy = Row(p.y());
   bool inside = false;
   for (long cx = Column(p.x()); cx < nx_; ++cx) {
-    for (const std::uint32_t* it = CellBegin(cx, cy); it != CellEnd(cx, cy); ++it) {
+    for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
       const Segment& e = edges_[*it];
       if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
       const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
@@ -123,7 +112,7 @@ bool RegionIndex::ForEdgesAlong(const Segment& s, Fn&& fn) const {
   const double x_lo = std::min(s.a.x(), s.b.x()), x_hi = std::max(s.a.x(), s.b.x());
   const double dx = s.b.x() - s.a.x();
   const bool steep = std::abs(dx) < 1e-12;
-  for (long cx = Column(x_lo); cx <= Column(x_hi); ++cx) {
+  for (long cx = Column(x_lo), cx1 = Column(x_hi); cx <= cx1; ++cx) {
     double y0 = std::min(s.a.y(), s.b.y()), y1 = std::max(s.a.y(), s.b.y());
     if (!steep) {
       const double cell_x0 = origin_.x() + static_cast<double>(cx) * cell_;
@@ -133,25 +122,31 @@ bool RegionIndex::ForEdgesAlong(const Segment& s, Fn&& fn) const {
       y0 = std::max(y0, std::min(ya, yb)) - kBucketSlackM;
       y1 = std::min(y1, std::max(ya, yb)) + kBucketSlackM;
     }
-    for (long cy = Row(y0); cy <= Row(y1); ++cy)
-      for (const std::uint32_t* it = CellBegin(cx, cy); it != CellEnd(cx, cy); ++it)
+    for (long cy = Row(y0), cy1 = Row(y1); cy <= cy1; ++cy)
+      for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it)
         if (!fn(*it)) return false;
   }
   return true;
 }
 
 bool RegionIndex::SegmentInside(const Segment& segment) const {
+  return Contains(segment.a) && Contains(segment.b) && SegmentInsideKnownEnds(segment);
+}
+
+bool RegionIndex::SegmentInsideKnownEnds(const Segment& segment) const {
   const Vec2& a = segment.a;
   const Vec2& b = segment.b;
-  if (!Contains(a) || !Contains(b)) return false;
   const double len = (b - a).norm();
   if (len <= kTouchEpsM) return true;
-  std::vector<double> contacts{0.0, 1.0};
-  std::vector<std::pair<double, double>> along;  // collinear overlaps with boundary edges
+  // Per-thread scratch, so that queries allocate nothing once warm and stay thread-safe.
+  thread_local std::vector<double> contacts;
+  thread_local std::vector<std::pair<double, double>> along;  // collinear overlaps with edges
+  contacts.assign({0.0, 1.0});
+  along.clear();
   const double t_eps = kTouchEpsM / len;
   const bool clear = ForEdgesAlong(segment, [&](std::uint32_t i) {
     const Segment& e = edges_[i];
-    const double d1 = geometry::Orient(a, b, e.a) / len, d2 = geometry::Orient(a, b, e.b) / len;
+    const double d1 = Orient(a, b, e.a) / len, d2 = Orient(a, b, e.b) / len;
     const bool on1 = std::abs(d1) <= kTouchEpsM, on2 = std::abs(d2) <= kTouchEpsM;
     if (on1 && on2) {
       const double t1 = Project(a, b, len, e.a), t2 = Project(a, b, len, e.b);
@@ -169,7 +164,7 @@ bool RegionIndex::SegmentInside(const Segment& segment) const {
     }
     if (on1 || on2 || (d1 > 0) == (d2 > 0)) return true;
     const double elen = e.Length();
-    const double ea = geometry::Orient(e.a, e.b, a) / elen, eb = geometry::Orient(e.a, e.b, b) / elen;
+    const double ea = Orient(e.a, e.b, a) / elen, eb = Orient(e.a, e.b, b) / elen;
     if (std::abs(ea) <= kTouchEpsM || std::abs(eb) <= kTouchEpsM) return true;  // touches at an end
     return (ea > 0) == (eb > 0);  // opposite sides: a proper crossing
   });

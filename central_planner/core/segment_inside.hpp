@@ -3,6 +3,8 @@
 // every segment lies inside the safe region C_r-). RegionIndex buckets the region's boundary
 // edges in a uniform grid so that point and segment queries touch only nearby edges, which
 // keeps them fast on regions with thousands of edges (ARCHITECTURE.md, "Admissible paths").
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,6 +32,10 @@ class RegionIndex {
   // overlaps count as inside); it must not properly cross any edge, and every piece between
   // consecutive contact points must be inside (tested at the piece's midpoint).
   bool SegmentInside(const geometry::Segment& segment) const;
+  // SegmentInside for callers that already know Contains() holds for both endpoints (graph
+  // nodes, a checked start or goal): skips the two endpoint point-in-region tests, which are
+  // the costliest part of short queries. The answer is undefined when an endpoint is outside.
+  bool SegmentInsideKnownEnds(const geometry::Segment& segment) const;
   // True when the polyline has at least one point and each of its segments is inside.
   bool IsAdmissible(const std::vector<geometry::Vec2>& path) const;
 
@@ -41,10 +47,19 @@ class RegionIndex {
     long x0, x1, y0, y1;
   };
   CellRange RangeOf(const geometry::Box2& box) const;
-  long Column(double x) const;
-  long Row(double y) const;
-  const std::uint32_t* CellBegin(long cx, long cy) const;
-  const std::uint32_t* CellEnd(long cx, long cy) const;
+  // Defined here so that the hot query loops inline them.
+  long Column(double x) const {
+    return std::clamp(static_cast<long>(std::floor((x - origin_.x()) / cell_)), 0L, nx_ - 1);
+  }
+  long Row(double y) const {
+    return std::clamp(static_cast<long>(std::floor((y - origin_.y()) / cell_)), 0L, ny_ - 1);
+  }
+  const std::uint32_t* CellBegin(long cx, long cy) const {
+    return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx)];
+  }
+  const std::uint32_t* CellEnd(long cx, long cy) const {
+    return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx) + 1];
+  }
   bool OnBoundaryNear(const geometry::Vec2& p) const;
   // Calls fn(edge index) for every edge bucketed in a cell the segment passes through, with
   // repeats; stops early when fn returns false. Returns false when stopped.

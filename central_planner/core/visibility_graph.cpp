@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -19,6 +20,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Orientation values (m^2) below this count as collinear in the reflex and tangent tests.
 constexpr double kOrientEps = 1e-12;
 
+// geometry::Orient, inlined for the per-goal tangent scan (same expression, so the same value).
+inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
 std::size_t VertexCount(const geometry::MultiPolygon& region) {
   std::size_t n = 0;
   for (const geometry::Polygon& p : region) {
@@ -26,6 +32,15 @@ std::size_t VertexCount(const geometry::MultiPolygon& region) {
     for (const geometry::Ring& h : p.holes) n += h.size();
   }
   return n;
+}
+
+// Distance from p to the box (0 inside). Never above |q - p| for a point q of the box, also in
+// floating point (each step rounds monotonically), which the pruning in GoalLength relies on.
+double BoxDistance(const geometry::Box2& box, const Vec2& p) {
+  const auto gap = [](double v, double lo, double hi) {
+    return v < lo ? lo - v : (v > hi ? v - hi : 0.0);
+  };
+  return Vec2(gap(p.x(), box.min.x(), box.max.x()), gap(p.y(), box.min.y(), box.max.y())).norm();
 }
 
 double PolylineLength(const std::vector<Vec2>& path) {
@@ -48,6 +63,7 @@ VisibilityGraphPlanner::VisibilityGraphPlanner(const geometry::MultiPolygon& saf
     CollectNodes(safe_region);
   }
   BuildEdges();
+  BuildBuckets();
 }
 
 void VisibilityGraphPlanner::CollectNodes(const geometry::MultiPolygon& source) {
@@ -69,8 +85,8 @@ void VisibilityGraphPlanner::CollectNodes(const geometry::MultiPolygon& source) 
 }
 
 bool VisibilityGraphPlanner::Tangent(const Node& node, const Vec2& q) {
-  const double o1 = geometry::Orient(q, node.p, node.prev);
-  const double o2 = geometry::Orient(q, node.p, node.next);
+  const double o1 = Orient(q, node.p, node.prev);
+  const double o2 = Orient(q, node.p, node.next);
   return !((o1 > kOrientEps && o2 < -kOrientEps) || (o1 < -kOrientEps && o2 > kOrientEps));
 }
 
@@ -81,7 +97,7 @@ void VisibilityGraphPlanner::BuildEdges() {
       const Node& u = nodes_[i];
       const Node& v = nodes_[j];
       if (!Tangent(u, v.p) || !Tangent(v, u.p)) continue;
-      if (!index_.SegmentInside({u.p, v.p})) continue;
+      if (!index_.SegmentInsideKnownEnds({u.p, v.p})) continue;
       const double len = (v.p - u.p).norm();
       adjacency_[i].emplace_back(j, len);
       adjacency_[j].emplace_back(i, len);
@@ -93,7 +109,7 @@ void VisibilityGraphPlanner::BuildEdges() {
 std::vector<VisibilityGraphPlanner::Link> VisibilityGraphPlanner::VisibleNodes(const Vec2& q) const {
   std::vector<Link> links;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (!Tangent(nodes_[i], q) || !index_.SegmentInside({q, nodes_[i].p})) continue;
+    if (!Tangent(nodes_[i], q) || !index_.SegmentInsideKnownEnds({q, nodes_[i].p})) continue;
     links.emplace_back(i, (nodes_[i].p - q).norm());
   }
   return links;
@@ -137,7 +153,7 @@ PathResult VisibilityGraphPlanner::ShortestPath(const Vec2& from, const Vec2& to
   PathResult result;
   if (!index_.Contains(from)) return result.status = PathStatus::kStartOutside, result;
   if (!index_.Contains(to)) return result.status = PathStatus::kGoalOutside, result;
-  if (index_.SegmentInside({from, to})) {
+  if (index_.SegmentInsideKnownEnds({from, to})) {
     result.status = PathStatus::kFound;
     result.waypoints = {from, to};
     result.length_m = (to - from).norm();
@@ -163,6 +179,31 @@ PathResult VisibilityGraphPlanner::ShortestPath(const Vec2& from, const Vec2& to
   return result;
 }
 
+void VisibilityGraphPlanner::BuildBuckets() {
+  if (nodes_.empty()) return;
+  geometry::Box2 all = geometry::Box2::Empty();
+  for (const Node& node : nodes_) all.Expand(node.p);
+  // About kNodesPerBucket nodes per cell on average.
+  constexpr double kNodesPerBucket = 8.0;
+  const double cells = std::max(1.0, static_cast<double>(nodes_.size()) / kNodesPerBucket);
+  const double cell = std::max(std::sqrt(std::max(all.Width() * all.Height(), 1e-12) / cells), 1e-6);
+  const auto nx = static_cast<std::size_t>(all.Width() / cell) + 1;
+  const auto ny = static_cast<std::size_t>(all.Height() / cell) + 1;
+  std::vector<std::vector<std::size_t>> grid(nx * ny);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const auto cx = std::min(nx - 1, static_cast<std::size_t>((nodes_[i].p.x() - all.min.x()) / cell));
+    const auto cy = std::min(ny - 1, static_cast<std::size_t>((nodes_[i].p.y() - all.min.y()) / cell));
+    grid[cy * nx + cx].push_back(i);
+  }
+  for (const std::vector<std::size_t>& members : grid) {
+    if (members.empty()) continue;
+    Bucket bucket{geometry::Box2::Empty(), bucket_nodes_.size(), bucket_nodes_.size() + members.size()};
+    for (const std::size_t i : members) bucket.box.Expand(nodes_[i].p);
+    bucket_nodes_.insert(bucket_nodes_.end(), members.begin(), members.end());
+    buckets_.push_back(bucket);
+  }
+}
+
 std::vector<double> VisibilityGraphPlanner::PathLengths(const Vec2& from,
                                                         const std::vector<Vec2>& goals) const {
   std::vector<double> lengths(goals.size(), kInf);
@@ -170,16 +211,52 @@ std::vector<double> VisibilityGraphPlanner::PathLengths(const Vec2& from,
   std::vector<double> dist;
   std::vector<std::size_t> parent;
   Search(VisibleNodes(from), nullptr, {}, dist, parent);
-  for (std::size_t g = 0; g < goals.size(); ++g) {
-    const Vec2& goal = goals[g];
-    if (!index_.Contains(goal)) continue;
-    if (index_.SegmentInside({from, goal})) {
-      lengths[g] = (goal - from).norm();
-      continue;
-    }
-    for (const auto& [i, len] : VisibleNodes(goal)) lengths[g] = std::min(lengths[g], dist[i] + len);
-  }
+  GoalScratch scratch;
+  scratch.bucket_min_dist.assign(buckets_.size(), kInf);
+  for (std::size_t b = 0; b < buckets_.size(); ++b)
+    for (std::size_t k = buckets_[b].begin; k < buckets_[b].end; ++k)
+      scratch.bucket_min_dist[b] = std::min(scratch.bucket_min_dist[b], dist[bucket_nodes_[k]]);
+  for (std::size_t g = 0; g < goals.size(); ++g) lengths[g] = GoalLength(from, goals[g], dist, scratch);
   return lengths;
+}
+
+double VisibilityGraphPlanner::GoalLength(const Vec2& from, const Vec2& goal,
+                                          const std::vector<double>& dist,
+                                          GoalScratch& scratch) const {
+  if (!index_.Contains(goal)) return kInf;
+  if (index_.SegmentInsideKnownEnds({from, goal})) return (goal - from).norm();
+  // A path whose last corner is node i has length key_i = dist[i] + |goal - p_i| when the
+  // segment p_i -> goal is inside, so the answer is the least key of a visible node reached
+  // by the search and tangent from the goal (ShortestPath's min over the goal's links). Keys
+  // are tested in increasing order, the first visible one wins; a bucket's nodes are keyed
+  // only once its bound (least dist + box distance, <= every key in it) is due (best-first).
+  const auto later = std::greater<Keyed>();
+  scratch.buckets.clear();
+  scratch.nodes.clear();
+  for (std::size_t b = 0; b < buckets_.size(); ++b) {
+    if (scratch.bucket_min_dist[b] == kInf) continue;
+    scratch.buckets.emplace_back(scratch.bucket_min_dist[b] + BoxDistance(buckets_[b].box, goal), b);
+  }
+  std::make_heap(scratch.buckets.begin(), scratch.buckets.end(), later);
+  while (true) {
+    const double bound = scratch.buckets.empty() ? kInf : scratch.buckets.front().first;
+    while (!scratch.nodes.empty() && scratch.nodes.front().first <= bound) {
+      std::pop_heap(scratch.nodes.begin(), scratch.nodes.end(), later);
+      const auto [key, i] = scratch.nodes.back();
+      scratch.nodes.pop_back();
+      if (index_.SegmentInsideKnownEnds({goal, nodes_[i].p})) return key;
+    }
+    if (scratch.buckets.empty()) return kInf;
+    std::pop_heap(scratch.buckets.begin(), scratch.buckets.end(), later);
+    const Bucket& bucket = buckets_[scratch.buckets.back().second];
+    scratch.buckets.pop_back();
+    for (std::size_t k = bucket.begin; k < bucket.end; ++k) {
+      const std::size_t i = bucket_nodes_[k];
+      if (dist[i] == kInf || !Tangent(nodes_[i], goal)) continue;
+      scratch.nodes.emplace_back(dist[i] + (nodes_[i].p - goal).norm(), i);
+      std::push_heap(scratch.nodes.begin(), scratch.nodes.end(), later);
+    }
+  }
 }
 
 }  // namespace fleetmap::planner

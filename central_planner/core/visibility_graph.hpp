@@ -48,6 +48,18 @@ class VisibilityGraphPlanner final : public PathPlanner {
     geometry::Vec2 p, prev, next;  // the vertex and its ring neighbours
   };
   using Link = std::pair<std::size_t, double>;  // node index, length
+  // Nodes grouped by a coarse grid, so that PathLengths can bound the candidate keys of a whole
+  // group from its box and skip groups that cannot hold a goal's last corner.
+  struct Bucket {
+    geometry::Box2 box;                 // tight box of the bucket's nodes
+    std::size_t begin = 0, end = 0;     // range in bucket_nodes_
+  };
+  using Keyed = std::pair<double, std::size_t>;  // lower bound or exact key, index
+  // Per-call scratch of PathLengths, reused across goals.
+  struct GoalScratch {
+    std::vector<double> bucket_min_dist;  // smallest search distance of each bucket's nodes
+    std::vector<Keyed> buckets, nodes;    // min-heaps
+  };
 
   void CollectNodes(const geometry::MultiPolygon& source);
   void BuildEdges();
@@ -55,6 +67,11 @@ class VisibilityGraphPlanner final : public PathPlanner {
   // from q does not enter the obstacle wedge at the node (both ring neighbours on one side).
   static bool Tangent(const Node& node, const geometry::Vec2& q);
   std::vector<Link> VisibleNodes(const geometry::Vec2& q) const;
+  void BuildBuckets();
+  // The length of the shortest path from `from` to `goal` given the search distances `dist`
+  // from `from` (infinity when unreachable).
+  double GoalLength(const geometry::Vec2& from, const geometry::Vec2& goal,
+                    const std::vector<double>& dist, GoalScratch& scratch) const;
   // Dijkstra (A* towards `target` when given) from the links of the start.
   void Search(const std::vector<Link>& start_links, const geometry::Vec2* target,
               const std::vector<Link>& goal_links, std::vector<double>& dist,
@@ -64,6 +81,8 @@ class VisibilityGraphPlanner final : public PathPlanner {
   std::vector<Node> nodes_;
   std::vector<std::vector<Link>> adjacency_;
   std::size_t edge_count_ = 0;
+  std::vector<Bucket> buckets_;
+  std::vector<std::size_t> bucket_nodes_;
 };
 
 }  // namespace fleetmap::planner

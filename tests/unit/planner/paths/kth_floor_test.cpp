@@ -2,6 +2,7 @@
 // config/worlds/kth/ (origin and licence in config/worlds/kth/README.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -79,6 +80,39 @@ TEST_F(KthFloorTest, EveryPathAdmissibleAndOmplNeverShorter) {
   }
   EXPECT_GT(found, 10);
   EXPECT_GT(ompl_found, 5);
+}
+
+// PathLengths prunes goal candidates by key order and node buckets; it must give exactly what
+// one ShortestPath per goal gives (the A* over the goal's visible nodes), for reachable goals
+// and for goals outside the region alike.
+TEST_F(KthFloorTest, PathLengthsEqualsShortestPathOnSeededGoals) {
+  const VisibilityGraphPlanner graph(*region_);
+  const RegionIndex index(*region_);
+  const std::vector<Vec2> starts = Points(3, 11);
+  std::vector<Vec2> goals = Points(100, 12);
+  Rng rng = MakeRng(13);
+  std::uniform_real_distribution<double> ux(index.Bounds().min.x(), index.Bounds().max.x());
+  std::uniform_real_distribution<double> uy(index.Bounds().min.y(), index.Bounds().max.y());
+  int outside = 0;
+  while (outside < 10) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (!index.Contains(p)) goals.push_back(p), ++outside;
+  }
+  int found = 0;
+  for (const Vec2& start : starts) {
+    const std::vector<double> lengths = graph.PathLengths(start, goals);
+    ASSERT_EQ(lengths.size(), goals.size());
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      const PathResult r = graph.ShortestPath(start, goals[g]);
+      if (r.ok()) {
+        ++found;
+        EXPECT_NEAR(lengths[g], r.length_m, 1e-6) << "goal " << g;
+      } else {
+        EXPECT_TRUE(std::isinf(lengths[g])) << "goal " << g << " " << ToString(r.status);
+      }
+    }
+  }
+  EXPECT_GT(found, 250);  // 300 goals inside, one connected region
 }
 
 }  // namespace

@@ -84,6 +84,9 @@ TEST(SegmentInsideTest, AgreesWithDenseSampling) {
     for (int i = 0; i <= 4000 && sampled; ++i)
       sampled = geometry::Contains(region, s.a + (i / 4000.0) * (s.b - s.a));
     const bool exact = index.SegmentInside(s);
+    if (index.Contains(s.a) && index.Contains(s.b)) {
+      EXPECT_EQ(index.SegmentInsideKnownEnds(s), exact) << s.a.transpose() << " -> " << s.b.transpose();
+    }
     // Sampling can only miss a corner clipped by less than its step.
     if (exact != sampled) {
       EXPECT_FALSE(exact) << s.a.transpose() << " -> " << s.b.transpose();

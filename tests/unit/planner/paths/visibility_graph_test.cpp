@@ -97,6 +97,34 @@ TEST(VisibilityGraphTest, SimplifiedNodesStillGiveAdmissiblePaths) {
   EXPECT_LT(a.length_m, b.length_m + 0.2);
 }
 
+// A grid of goals over two rooms (one with a hole, one unreachable): PathLengths must give
+// ShortestPath's length everywhere and infinity where there is no path.
+TEST(VisibilityGraphTest, PathLengthsMatchesShortestPathOnAGrid) {
+  MultiPolygon region = testing::SquareWithHole();
+  region.push_back(geometry::Polygon{testing::Rect(12, 0, 15, 3), {}});
+  const VisibilityGraphPlanner planner(region);
+  std::vector<Vec2> goals;
+  for (double x = 0.25; x < 15.0; x += 0.5)
+    for (double y = 0.25; y < 10.0; y += 0.5) goals.emplace_back(x, y);
+  for (const Vec2& start : {Vec2(5, 1), Vec2(1, 9), Vec2(13, 1)}) {
+    const std::vector<double> lengths = planner.PathLengths(start, goals);
+    ASSERT_EQ(lengths.size(), goals.size());
+    int found = 0;
+    for (std::size_t g = 0; g < goals.size(); ++g) {
+      const PathResult r = planner.ShortestPath(start, goals[g]);
+      if (r.ok()) {
+        ++found;
+        EXPECT_NEAR(lengths[g], r.length_m, 1e-9) << goals[g].transpose();
+      } else {
+        EXPECT_TRUE(std::isinf(lengths[g])) << goals[g].transpose();
+      }
+    }
+    EXPECT_GT(found, 30);
+  }
+  EXPECT_TRUE(planner.PathLengths({5, 1}, {}).empty());
+  EXPECT_TRUE(std::isinf(planner.PathLengths({5, 5}, {{5, 1}})[0]));  // start in the hole
+}
+
 TEST(VisibilityGraphTest, BadInputThrows) {
   EXPECT_THROW(MakePathPlanner({}), std::invalid_argument);
   PathPlannerOptions options;
