@@ -20,10 +20,10 @@ walls:
 obstacles:
   - [[7.35, 1.85], [7.65, 1.85], [7.65, 2.15], [7.35, 2.15]]   # the column below
 landmarks:
-  - {id: 1, class: poster, pose: [2.5, 3.9, -1.5707963], size: 0.6, features: [0.9, 0.1, 0.2]}
-  - {id: 2, class: door, pose: [5.0, 2.0, 0.0], size: 0.8, features: [0.2, 0.8, 0.1]}
-  - {id: 3, class: column, pose: [7.5, 2.0, 0.0], size: 0.3, features: [0.1, 0.2, 0.9]}
-  - {id: 4, class: poster, pose: [8.5, 0.1, 1.5707963], size: 0.6, features: [0.85, 0.15, 0.25]}
+  - {id: 1, class: poster, pose: [2.5, 3.9, -1.5707963], size: 0.6, features: [1.4, 0.75, 0.6]}
+  - {id: 2, class: door, pose: [5.0, 2.0, 0.0], size: 0.8, features: [2.33, 0.45, 0.25]}
+  - {id: 3, class: column, pose: [7.5, 2.0, 0.0], size: 0.3, features: [8.3, 0.6, 0.1]}
+  - {id: 4, class: poster, pose: [8.5, 0.1, 1.5707963], size: 0.6, features: [1.45, 0.72, 0.62]}
 starts:
   - [1.5, 2.0, 0.0]
   - [8.5, 3.0, 3.1415926]

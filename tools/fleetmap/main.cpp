@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   fleetmap::cli::VerbRunner run;
   fleetmap::cli::AddRenderVerb(app, run);
   fleetmap::cli::AddScanVerb(app, run);
+  fleetmap::cli::AddExploreVerb(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

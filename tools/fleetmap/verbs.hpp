@@ -13,5 +13,6 @@ using VerbRunner = std::function<int()>;
 
 void AddRenderVerb(CLI::App& app, VerbRunner& run);
 void AddScanVerb(CLI::App& app, VerbRunner& run);
+void AddExploreVerb(CLI::App& app, VerbRunner& run);
 
 }  // namespace fleetmap::cli

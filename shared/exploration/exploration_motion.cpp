@@ -1,0 +1,200 @@
+// ExplorationRun's SELECT_NEW_POS call, its glimpse callback and R.move (issue 3, section 4):
+// the agent commands motions from its estimate (turn onto the next waypoint, drive at most
+// max_motion_step_m, turn to the goal heading); the simulated robot executes each command
+// from its TRUE pose and reports noisy odometry, which the estimate integrates.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "shared/exploration/decision.hpp"
+#include "shared/exploration/exploration_loop.hpp"
+
+namespace fleetmap::exploration {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// The path a robot retraces: the same waypoints in reverse order.
+std::vector<geometry::Vec2> Reversed(std::vector<geometry::Vec2> path) {
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// `path` with `start` in front unless it already starts there.
+std::vector<geometry::Vec2> From(const geometry::Vec2& start, std::vector<geometry::Vec2> path) {
+  if (path.empty() || (path.front() - start).norm() > 1e-9) path.insert(path.begin(), start);
+  return path;
+}
+
+}  // namespace
+
+bool FindAnchor(const geometry::MultiPolygon& safe, const geometry::MultiPolygon& explored,
+                const geometry::Vec2& here, double max_escape_m, geometry::Vec2& anchor) {
+  if (geometry::Contains(safe, here)) {
+    anchor = here;
+    return true;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const auto visit = [&](const geometry::Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const geometry::Vec2 c = geometry::ClosestPointOnSegment(here, geometry::Edge(ring, i));
+      const double d = (c - here).norm();
+      if (d < best) {
+        best = d;
+        anchor = c;
+      }
+    }
+  };
+  for (const geometry::Polygon& p : safe) {
+    visit(p.outer);
+    for (const geometry::Ring& h : p.holes) visit(h);
+  }
+  if (!(best <= max_escape_m) || best <= 0.0) return false;
+  const geometry::Vec2 dir = (anchor - here) / best;
+  anchor += 1e-3 * dir;
+  // The robot stands on the map's border (rounded by the union): test the escape from 2 cm in.
+  const geometry::Vec2 inside = here + std::min(0.02, 0.5 * best) * dir;
+  return geometry::Contains(safe, anchor) && planner::SegmentInside(explored, {inside, anchor});
+}
+
+planner::SelectResult ExplorationRun::Select(Decision& decision) {
+  const auto start = Clock::now();
+  glimpse_seconds_ = 0.0;
+  glimpses_in_decision_ = 0;
+  const map::UnionMap& m = map_.union_map();
+  decision.safe_region = planner::ComputeSafeRegion(m.Explored(), {options_.robot_radius_m,
+                                                                   options_.margin_m});
+  decision.full_edges = m.FullEdges();
+  planner::SelectResult out;
+  if (decision.safe_region.empty()) {
+    out.status = planner::SelectStatus::kNoValidCandidate;
+    out.reason = "the safe region C_r- of the map is empty";
+  } else {
+    decision.planner = planner::MakePathPlanner(decision.safe_region);
+    decision.has_anchor =
+        FindAnchor(decision.safe_region, m.Explored(), belief_->estimate().Translation(),
+                   options_.robot_radius_m + options_.margin_m + 0.2, decision.anchor);
+    const planner::SelectionScene scene{m.Explored(),      m.Labelled(),
+                                        unexplored_,       decision.full_edges,
+                                        map_.landmarks(),  decision.safe_region,
+                                        *decision.planner};
+    geometry::Pose2 from = belief_->estimate();
+    if (decision.has_anchor) from = {decision.anchor.x(), decision.anchor.y(), from.theta};
+    const planner::RobotContext robot{from, belief_->gamma(), options_.robot_id};
+    const planner::GlimpseFn glimpse = [&](const geometry::Pose2& target) {
+      return Glimpse(decision, target);
+    };
+    out = planner::SelectWithStrategy(options_.strategy, scene, robot, options_.selection,
+                                      planner_rng_, glimpse);
+  }
+  decision_ms_.push_back(1e3 * (Seconds(start) - glimpse_seconds_));
+  return out;
+}
+
+planner::GlimpseResult ExplorationRun::Glimpse(const Decision& decision,
+                                               const geometry::Pose2& target) {
+  const auto start = Clock::now();
+  planner::GlimpseResult out;
+  const geometry::Pose2 home = belief_->estimate();
+  const geometry::Vec2 from = decision.has_anchor ? decision.anchor : home.Translation();
+  const planner::PathResult there = decision.planner->ShortestPath(from, target.Translation());
+  if (!there.ok()) {
+    out.reached = false;
+    glimpse_seconds_ += Seconds(start);
+    return out;
+  }
+  const double before = distance_m_;
+  CheckPlannedPath(decision, there.waypoints);
+  Drive(From(home.Translation(), there.waypoints), target.theta);
+  const Sensed seen = Sense(true);
+  pending_regions_.push_back(seen.region);  // integrated after the decision
+  for (const messages::LandmarkObservation& l : seen.region.landmarks)
+    out.p.push_back(l.probability);
+  out.n_e = seen.region.corners + seen.region.end_points;
+  // Come back to where the decision is being taken.
+  const planner::PathResult back =
+      decision.planner->ShortestPath(belief_->estimate().Translation(), from);
+  std::vector<geometry::Vec2> back_path = back.ok() ? back.waypoints : Reversed(there.waypoints);
+  CheckPlannedPath(decision, back_path);
+  back_path.push_back(home.Translation());
+  Drive(From(belief_->estimate().Translation(), back_path), home.theta);
+  driven_path_ = {belief_->estimate().Translation()};
+  out.travelled_m = distance_m_ - before;
+  glimpse_distance_m_ += out.travelled_m;
+  ++glimpses_;
+  ++glimpses_in_decision_;
+  glimpse_seconds_ += Seconds(start);
+  return out;
+}
+
+void ExplorationRun::MoveTo(const Decision& decision, const planner::SelectResult& selected) {
+  std::vector<geometry::Vec2> path = selected.path;
+  const geometry::Vec2 here = belief_->estimate().Translation();
+  const geometry::Vec2 from = decision.has_anchor ? decision.anchor : here;
+  // After glimpses the robot stands near, not exactly at, where it decided: re-plan.
+  if (glimpses_in_decision_ > 0 || path.empty()) {
+    geometry::Vec2 start = here;
+    if (!geometry::Contains(decision.safe_region, here)) start = from;
+    const planner::PathResult again =
+        decision.planner->ShortestPath(start, selected.pose.Translation());
+    if (again.ok()) path = again.waypoints;
+  }
+  if (path.empty()) path = {from, selected.pose.Translation()};
+  CheckPlannedPath(decision, path);
+  Drive(From(here, path), selected.pose.theta);
+}
+
+void ExplorationRun::CheckPlannedPath(const Decision& decision,
+                                      const std::vector<geometry::Vec2>& path) {
+  ++safety_.paths_checked;
+  if (!planner::IsAdmissible(decision.safe_region, path)) ++safety_.safe_region_violations;
+}
+
+void ExplorationRun::Drive(const std::vector<geometry::Vec2>& path, double goal_heading) {
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    driven_path_.push_back(path[i]);
+    DriveTo(path[i]);
+  }
+  Turn(goal_heading);
+}
+
+void ExplorationRun::DriveTo(const geometry::Vec2& target) {
+  // Pieces of at most max_motion_step_m, each re-aimed from the current estimate.
+  for (int guard = 0; guard < 10000; ++guard) {
+    const geometry::Vec2 delta = target - belief_->estimate().Translation();
+    const double remaining = delta.norm();
+    if (remaining < 1e-3) return;
+    const double heading = std::atan2(delta.y(), delta.x());
+    sim::OdometryMotion motion;
+    motion.rot1 = geometry::NormalizeAngle(heading - belief_->estimate().theta);
+    motion.trans = std::min(remaining, options_.max_motion_step_m);
+    Command(motion);
+    if (remaining <= options_.max_motion_step_m) return;
+  }
+}
+
+void ExplorationRun::Turn(double heading) {
+  sim::OdometryMotion motion;
+  motion.rot1 = geometry::NormalizeAngle(heading - belief_->estimate().theta);
+  if (std::abs(motion.rot1) > 1e-6) Command(motion);
+}
+
+void ExplorationRun::Command(const sim::OdometryMotion& motion) {
+  const TrueMotion m = robot_->Execute(motion);
+  belief_->ApplyOdometry(m.reading);
+  distance_m_ += m.distance_m;
+  rotation_rad_ += m.rotation_rad;
+  robot_->AdvanceClock(m.distance_m / options_.speed_m_per_s);
+  if (m.distance_m > 0.0 && !wall_index_->Clear(m.from.Translation(), m.to.Translation()))
+    ++safety_.wall_crossings;
+  true_trajectory_.push_back(m.to);
+  estimated_trajectory_.push_back(belief_->estimate());
+}
+
+}  // namespace fleetmap::exploration

@@ -1,0 +1,93 @@
+#pragma once
+// Options and outcome types of the in-process exploration run (issue 3, section 4): one
+// simulated robot driving the paper's EXPLORATION(R, W) loop (section 3, "Map Building
+// algorithm") with SELECT_NEW_POS and the safe region of section 4. Plain structs, no I/O.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "central_planner/core/strategies.hpp"
+#include "central_planner/core/uncertainty.hpp"
+#include "robot_agent/core/perception_pipeline.hpp"
+#include "shared/map/union_map.hpp"
+
+namespace fleetmap::exploration {
+
+// Everything that configures one run besides the world and the sensor configuration. The
+// strategy carries the step-2 mode of the paper's two-step evaluation: kPaperGlimpse (the
+// robot really goes to the m best, "a glimpse from the threshold of several doors") or
+// kPaperPredicted (perception predicted from the map); the baselines have no step 2.
+struct ExplorationOptions {
+  double robot_radius_m = 0.25;
+  double margin_m = 0.05;           // safe region C_r- = erosion by radius + margin
+  std::size_t max_steps = 400;      // EXPLORATION iterations before giving up (NOK)
+  std::uint64_t seed = 1;           // every random stream of the run derives from it
+  planner::Strategy strategy = planner::Strategy::kPaperGlimpse;
+  bool matching_enabled = true;     // scan matching (paper 3.3) corrects the odometry
+  bool odometry_noise = true;       // false: the estimate follows the truth exactly
+  // Multiplies the sensor configuration's odometry variances (alpha1..alpha4); 1 keeps them.
+  double odometry_noise_scale = 1.0;
+  double speed_m_per_s = 0.5;       // turns distance into the stamps of the messages
+  double max_motion_step_m = 1.0;   // longer path segments are driven in pieces this long
+  std::uint32_t robot_id = 1;
+  // ID_UNXP_AREAS leaves out a free edge after the robot was sent this many times to look at
+  // it (a position chosen for it, within attempt_radius_m of its midpoint) and it is still
+  // free: the sensor cannot resolve it from C_r- (a sliver in a wall corner, a wall end seen
+  // edge-on). The paper's loop would otherwise never return. 0 disables.
+  std::size_t max_edge_attempts = 2;
+  double attempt_radius_m = 0.5;
+  // The paper returns NOK as soon as SELECT_NEW_POS finds no valid position (NOVALID). On real
+  // maps the last free edges are often artefacts no position can observe (a free chain lying
+  // along a wall seen at a grazing angle). With strict_novalid false, such edges (RDN_SAMPLE
+  // keeps no position for them) leave U_f and the selection is repeated; NOK remains when the
+  // edges left have positions but no admissible path. true: the paper's rule as written.
+  bool strict_novalid = false;
+  planner::StrategyOptions selection;       // sensor model is filled from the laser
+  planner::UncertaintyOptions uncertainty;  // Gamma of equation 1
+  map::UnionMapOptions map;
+  agent::PerceptionPipelineOptions pipeline;  // fit / region are taken from the sensors
+  // Polled after every step; when it reads true the run stops (NOK, "interrupted").
+  const std::atomic<bool>* stop_flag = nullptr;
+};
+
+// Throws std::invalid_argument naming the field when an option is out of range.
+void Validate(const ExplorationOptions& options);
+
+// EXPLORATION's answer: OK when no free edge is left, NOK otherwise.
+enum class Outcome : std::uint8_t { kRunning, kOk, kNok };
+const char* ToString(Outcome outcome);
+
+// Why a free edge left at the end was not visited.
+enum class EdgeVerdict : std::uint8_t {
+  kTooSmall,           // shorter than the map's min_free_edge_m (ignored by design)
+  kNoValidCandidate,   // RDN_SAMPLE kept no position for it
+  kUnreachable,        // valid positions, but no admissible path inside C_r-
+  kNotReached,         // reachable, but the run stopped first (max steps, interrupt, NOK)
+  kGivenUp,            // looked at max_edge_attempts times and still free
+};
+const char* ToString(EdgeVerdict verdict);
+
+// One line of the termination report: a free edge left in the map and its verdict.
+struct FreeEdgeReport {
+  std::uint64_t id = 0;
+  double length_m = 0.0;
+  geometry::Vec2 midpoint{0.0, 0.0};
+  EdgeVerdict verdict = EdgeVerdict::kTooSmall;
+  std::size_t candidates = 0;  // positions RDN_SAMPLE kept for it at the end
+};
+
+// One iteration of the loop, for progress lines and curves.
+struct StepRecord {
+  std::size_t step = 0;
+  double coverage = 0.0;
+  std::size_t free_edges = 0;
+  double distance_m = 0.0;          // cumulative, true motion
+  std::size_t sensing_operations = 0;  // cumulative
+  double decision_ms = 0.0;         // SELECT_NEW_POS (without glimpse travel), 0 when none
+  double gamma = 0.0;
+  std::string selection;            // the selection's status or reason
+};
+
+}  // namespace fleetmap::exploration

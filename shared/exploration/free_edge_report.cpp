@@ -1,0 +1,80 @@
+#include "shared/exploration/free_edge_report.hpp"
+
+#include <cmath>
+
+#include "central_planner/core/candidate_sampler.hpp"
+#include "central_planner/core/path_planner.hpp"
+#include "shared/exploration/decision.hpp"
+
+namespace fleetmap::exploration {
+
+namespace {
+
+FreeEdgeReport Describe(const map::FreeEdge& edge, EdgeVerdict verdict) {
+  FreeEdgeReport r;
+  r.id = edge.id;
+  r.length_m = edge.length_m;
+  r.midpoint = edge.Midpoint();
+  r.verdict = verdict;
+  return r;
+}
+
+// Verdict of one long free edge: sample RDN_SAMPLE positions for it alone, then path lengths.
+FreeEdgeReport Classify(const planner::SelectionScene& scene, const planner::SceneIndex& index,
+                        std::size_t i, const geometry::Pose2& robot,
+                        const ExplorationOptions& options, Rng& rng) {
+  planner::SampleResult sampled;
+  planner::SampleNearFreeEdge(scene, index, i, options.selection.select.sensor,
+                              options.selection.select.sampler, rng, sampled);
+  FreeEdgeReport r = Describe(scene.free_edges[i], EdgeVerdict::kNoValidCandidate);
+  r.candidates = sampled.candidates.size();
+  if (sampled.candidates.empty()) return r;
+  std::vector<geometry::Vec2> goals;
+  for (const planner::Candidate& c : sampled.candidates) goals.push_back(c.pose.Translation());
+  r.verdict = EdgeVerdict::kUnreachable;
+  geometry::Vec2 from = robot.Translation();
+  if (!FindAnchor(scene.safe_region, scene.explored, from,
+                  options.robot_radius_m + options.margin_m + 0.2, from))
+    return r;
+  for (const double length : scene.planner.PathLengths(from, goals))
+    if (std::isfinite(length)) r.verdict = EdgeVerdict::kNotReached;
+  return r;
+}
+
+}  // namespace
+
+std::vector<FreeEdgeReport> ClassifyFreeEdges(const map::UnionMap& map,
+                                              const std::vector<map::FreeEdge>& edges,
+                                              const std::vector<messages::MapLandmark>& landmarks,
+                                              const geometry::Pose2& robot,
+                                              const ExplorationOptions& options, Rng& rng) {
+  std::vector<FreeEdgeReport> out;
+  if (edges.empty()) return out;
+  const geometry::MultiPolygon safe =
+      planner::ComputeSafeRegion(map.Explored(), {options.robot_radius_m, options.margin_m});
+  if (safe.empty()) {
+    for (const map::FreeEdge& e : edges) out.push_back(Describe(e, EdgeVerdict::kUnreachable));
+    return out;
+  }
+  const std::vector<geometry::Segment> full = map.FullEdges();
+  const auto path_planner = planner::MakePathPlanner(safe);
+  const planner::SelectionScene scene{map.Explored(), map.Labelled(), edges, full,
+                                      landmarks,      safe,           *path_planner};
+  const planner::SceneIndex index = planner::BuildSceneIndex(map.Explored(), full);
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    out.push_back(Classify(scene, index, i, robot, options, rng));
+  return out;
+}
+
+std::vector<FreeEdgeReport> ReportFreeEdges(const map::UnionMap& map,
+                                            const std::vector<messages::MapLandmark>& landmarks,
+                                            const geometry::Pose2& robot,
+                                            const ExplorationOptions& options, Rng& rng) {
+  std::vector<FreeEdgeReport> out =
+      ClassifyFreeEdges(map, map.FreeEdges(), landmarks, robot, options, rng);
+  for (const map::FreeEdge& e : map.ShortFreeEdges())
+    out.push_back(Describe(e, EdgeVerdict::kTooSmall));
+  return out;
+}
+
+}  // namespace fleetmap::exploration

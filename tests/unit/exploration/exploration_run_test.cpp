@@ -1,0 +1,153 @@
+// Whole EXPLORATION(R, W) runs (issue 3, section 4) on the shipped worlds: the two-room world
+// and a real KTH floor end OK, the planned paths stay inside C_r-, the true robot never
+// crosses a true wall, and the same seed gives the same run bit for bit.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "shared/config/sensor_config.hpp"
+#include "shared/exploration/exploration_figure.hpp"
+#include "shared/exploration/exploration_json.hpp"
+#include "shared/exploration/exploration_loop.hpp"
+#include "shared/exploration/metrics.hpp"
+#include "shared/world/load_world.hpp"
+
+namespace fleetmap::exploration {
+namespace {
+
+const std::string kSource = FLEETMAP_SOURCE_DIR;
+
+config::SensorConfig Sensors() {
+  return config::LoadSensorConfig(kSource + "/config/sensors/default.yaml");
+}
+
+world::World World(const std::string& relative) {
+  return world::LoadWorld(kSource + "/config/worlds/" + relative);
+}
+
+// A tenth of the default odometry noise (sd): what the scan matcher keeps up with here.
+ExplorationOptions Options(planner::Strategy strategy, std::uint64_t seed = 1) {
+  ExplorationOptions o;
+  o.strategy = strategy;
+  o.seed = seed;
+  o.odometry_noise_scale = 0.01;
+  o.max_steps = 150;
+  return o;
+}
+
+void SaveFigure(const ExplorationRun& run, const std::string& name) {
+  std::filesystem::create_directories(FLEETMAP_TEST_OUTPUT_DIR);
+  DrawExploration(run, {name}).Save(std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/" + name + ".svg");
+}
+
+void Print(const std::string& name, const RunMetrics& m) {
+  std::cout << name << ": " << m.outcome << " (" << m.reason << ") coverage " << m.coverage
+            << ", steps " << m.steps << ", sensing " << m.sensing_operations << ", distance "
+            << m.distance_m << " m, wall error " << m.wall_error_m << " m, localisation "
+            << m.localization_error_m << " m\n";
+}
+
+void ExpectSafe(const ExplorationRun& run) {
+  EXPECT_GT(run.safety().paths_checked, 0u);
+  EXPECT_EQ(run.safety().safe_region_violations, 0u);
+  EXPECT_EQ(run.safety().wall_crossings, 0u);
+}
+
+TEST(ExplorationRun, TwoRoomsEndsOkWithTheGlimpseStrategy) {
+  ExplorationRun run(World("two_rooms.yaml"), Sensors(), Options(planner::Strategy::kPaperGlimpse));
+  EXPECT_EQ(run.Run(), Outcome::kOk) << run.reason();
+  const RunMetrics m = ComputeMetrics(run);
+  Print("two_rooms paper", m);
+  SaveFigure(run, "exploration_two_rooms_glimpse");
+  EXPECT_GE(m.coverage, 0.95);
+  ExpectSafe(run);
+  EXPECT_GT(m.glimpses, 0u);
+  EXPECT_LT(m.wall_error_m, 0.10);
+  EXPECT_GT(run.map().landmarks().size(), 0u);
+  EXPECT_EQ(run.map().milestones().size(), m.sensing_operations);
+  EXPECT_FALSE(run.map().roadmap().empty());
+  for (const FreeEdgeReport& e : m.free_edges) EXPECT_NE(e.verdict, EdgeVerdict::kNotReached);
+}
+
+TEST(ExplorationRun, TwoRoomsEndsOkWithPredictedPerception) {
+  ExplorationRun run(World("two_rooms.yaml"), Sensors(),
+                     Options(planner::Strategy::kPaperPredicted));
+  EXPECT_EQ(run.Run(), Outcome::kOk) << run.reason();
+  const RunMetrics m = ComputeMetrics(run);
+  Print("two_rooms paper-predicted", m);
+  EXPECT_GE(m.coverage, 0.95);
+  EXPECT_EQ(m.glimpses, 0u);
+  ExpectSafe(run);
+}
+
+TEST(ExplorationRun, SameSeedSameRunBitForBit) {
+  const world::World world = World("two_rooms.yaml");
+  const auto run_once = [&](std::uint64_t seed) {
+    auto run = std::make_unique<ExplorationRun>(world, Sensors(),
+                                                Options(planner::Strategy::kPaperGlimpse, seed));
+    run->Run();
+    return run;
+  };
+  const auto a = run_once(1), b = run_once(1), c = run_once(2);
+  ASSERT_EQ(a->true_trajectory().size(), b->true_trajectory().size());
+  for (std::size_t i = 0; i < a->true_trajectory().size(); ++i) {
+    EXPECT_EQ(a->true_trajectory()[i].x, b->true_trajectory()[i].x);
+    EXPECT_EQ(a->true_trajectory()[i].y, b->true_trajectory()[i].y);
+    EXPECT_EQ(a->true_trajectory()[i].theta, b->true_trajectory()[i].theta);
+    EXPECT_EQ(a->estimated_trajectory()[i].x, b->estimated_trajectory()[i].x);
+  }
+  nlohmann::json ma = MetricsToJson(ComputeMetrics(*a)), mb = MetricsToJson(ComputeMetrics(*b));
+  ma.erase("decision_ms");  // wall-clock time: the only part allowed to differ
+  mb.erase("decision_ms");
+  EXPECT_EQ(ma.dump(), mb.dump());
+  EXPECT_EQ(MapToJson(*a).dump(), MapToJson(*b).dump());
+  // Another seed gives another run (so the comparison above can fail).
+  EXPECT_NE(MapToJson(*a)["trajectory"].dump(), MapToJson(*c)["trajectory"].dump());
+}
+
+TEST(ExplorationRun, StopFlagEndsTheRunAfterTheCurrentStep) {
+  std::atomic<bool> stop{true};
+  ExplorationOptions o = Options(planner::Strategy::kPaperPredicted);
+  o.stop_flag = &stop;
+  ExplorationRun run(World("two_rooms.yaml"), Sensors(), o);
+  EXPECT_EQ(run.Run(), Outcome::kNok);
+  EXPECT_EQ(run.reason(), "interrupted");
+  EXPECT_EQ(run.steps().size(), 1u);
+  bool not_reached = false;
+  for (const FreeEdgeReport& e : run.free_edge_report())
+    not_reached = not_reached || e.verdict == EdgeVerdict::kNotReached;
+  EXPECT_TRUE(not_reached);  // the free edges left are reported with their reason
+}
+
+TEST(ExplorationRun, MaxStepsGivesNok) {
+  ExplorationOptions o = Options(planner::Strategy::kNearestFrontier);
+  o.max_steps = 2;
+  ExplorationRun run(World("two_rooms.yaml"), Sensors(), o);
+  EXPECT_EQ(run.Run(), Outcome::kNok);
+  EXPECT_NE(run.reason().find("max_steps"), std::string::npos);
+  EXPECT_EQ(run.steps().size(), 2u);
+}
+
+// A real floor plan (KTH, Aydemir et al. 2012), 180-degree 8 m laser, scan matching on,
+// perfect odometry (the scan matcher does not keep up with odometry noise on this floor; see
+// the issue's report).
+TEST(ExplorationRun, KthFloorEndsOk) {
+  ExplorationOptions o = Options(planner::Strategy::kPaperPredicted);
+  o.odometry_noise = false;
+  o.max_steps = 200;
+  ExplorationRun run(World("kth/50055647.world"), Sensors(), o);
+  EXPECT_EQ(run.Run(), Outcome::kOk) << run.reason();
+  const RunMetrics m = ComputeMetrics(run);
+  Print("kth/50055647 paper-predicted", m);
+  SaveFigure(run, "exploration_kth_50055647");
+  EXPECT_GE(m.coverage, 0.99);
+  ExpectSafe(run);
+  EXPECT_GE(m.distance_to_99_m, m.distance_to_90_m);
+  EXPECT_GT(m.distance_to_90_m, 0.0);
+}
+
+}  // namespace
+}  // namespace fleetmap::exploration

@@ -1,0 +1,67 @@
+// `fleetmap explore` (ARCHITECTURE.md "Command-line and output contract"): exit 0 on OK with
+// metrics.json, map.json and map.svg written and the contract's keys present; exit 2 on bad
+// input.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+const std::string kSource = FLEETMAP_SOURCE_DIR;
+const std::string kOut = std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/explore_cli";
+
+int Explore(const std::string& flags) {
+  const std::string cmd = std::string(FLEETMAP_BINARY) + " --log-level warn explore " + flags +
+                          " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(ExploreCli, TwoRoomsWritesTheContractOutputs) {
+  std::filesystem::remove_all(kOut);
+  ASSERT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
+                    " --config " + kSource + "/config/sensors/default.yaml --seed 2" +
+                    " --strategy paper-predicted --odometry-noise-scale 0.01"),
+            0);
+  std::ifstream in(kOut + "/metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  for (const char* key : {"outcome", "coverage", "distance_m", "distance_to_90_m",
+                          "distance_to_99_m", "sensing_operations", "rotation_rad", "map_iou",
+                          "wall_error_m", "localization_error_m", "decision_ms", "overlap",
+                          "robots", "free_edges"})
+    EXPECT_TRUE(m.contains(key)) << key;
+  EXPECT_EQ(m["outcome"], "OK");
+  EXPECT_TRUE(m["decision_ms"].contains("median"));
+  EXPECT_TRUE(m["decision_ms"].contains("p99"));
+  ASSERT_EQ(m["robots"].size(), 1u);
+  EXPECT_TRUE(m["robots"][0].contains("explored_area_m2"));
+  std::ifstream map_in(kOut + "/map.json");
+  const nlohmann::json map = nlohmann::json::parse(map_in);
+  EXPECT_FALSE(map["polygons"].empty());
+  EXPECT_FALSE(map["roadmap"]["milestones"].empty());
+  EXPECT_TRUE(std::filesystem::file_size(kOut + "/map.svg") > 1000);
+}
+
+TEST(ExploreCli, MaxStepsOneGivesExitOne) {
+  EXPECT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
+                    "_nok --max-steps 1"),
+            1);
+  EXPECT_TRUE(std::filesystem::exists(kOut + "_nok/metrics.json"));
+}
+
+TEST(ExploreCli, BadInputGivesExitTwo) {
+  EXPECT_EQ(Explore("--world /nonexistent/world.yaml --out " + kOut + "_bad"), 2);
+  EXPECT_EQ(Explore("--world " + std::string(FLEETMAP_TEST_DATA_DIR) +
+                    "/bad_worlds/bad_syntax.yaml --out " + kOut + "_bad"), 2);
+  EXPECT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
+                    "_bad --strategy sideways"), 2);
+  EXPECT_EQ(Explore("--out " + kOut + "_bad"), 2);  // --world missing
+}
+
+}  // namespace
