@@ -43,8 +43,11 @@ bool PerceptionPipeline::TryMatch(const std::vector<geometry::Vec2>& points,
                                   PerceptionResult& result) const {
   if (!options_.matching_enabled || model_.Empty()) return false;
   result.match_attempted = true;
-  result.match = matcher_.Match(points, model_.Points(), result.odometry_estimate);
-  return result.match.ok() && result.match.confidence >= options_.min_match_confidence;
+  const std::vector<geometry::Vec2> model = model_.Points();
+  result.match = matcher_.Match(points, model, result.odometry_estimate);
+  if (!result.match.ok() || result.match.confidence < options_.min_match_confidence) return false;
+  const double guess_score = matcher_.Evaluate(points, model, result.odometry_estimate).score_m;
+  return result.match.score.score_m <= guess_score - options_.min_score_improvement_m;
 }
 
 PerceptionResult PerceptionPipeline::Process(const perception::LaserScan& scan,

@@ -23,6 +23,10 @@ struct PerceptionPipelineOptions {
   bool matching_enabled = true;
   std::size_t model_scans = 3;      // previous perceptions kept as the matching model
   double min_match_confidence = 0.3;  // below: the correction is refused, odometry kept
+  // A correction must lower the two-sided partial Hausdorff distance of the odometry guess by
+  // at least this (metres); otherwise the guess is as good an explanation and is kept. This
+  // refuses corrections along ambiguous corridors that only trade one alignment for another.
+  double min_score_improvement_m = 0.002;
   // Position variance (m^2) added per perception when matching is refused or off; the
   // heading variance grows by the same number in rad^2.
   double unmatched_variance = 0.01;
