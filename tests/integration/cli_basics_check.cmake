@@ -4,7 +4,7 @@ execute_process(COMMAND "${FLEETMAP}" --help RESULT_VARIABLE rc OUTPUT_VARIABLE 
 if(NOT rc EQUAL 0 OR NOT out MATCHES "render" OR NOT out MATCHES "scan")
   message(FATAL_ERROR "fleetmap --help: exit ${rc}, output:\n${out}")
 endif()
-foreach(verb render scan)
+foreach(verb render scan explore)
   execute_process(COMMAND "${FLEETMAP}" ${verb} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
   if(NOT rc EQUAL 0 OR NOT out MATCHES "--out")
     message(FATAL_ERROR "fleetmap ${verb} --help: exit ${rc}, output:\n${out}")
