@@ -24,6 +24,7 @@
 #include "shared/exploration/exploration_loop.hpp"
 #include "shared/exploration/metrics.hpp"
 #include "shared/world/load_world.hpp"
+#include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/verbs.hpp"
 
 namespace fleetmap::cli {
@@ -54,26 +55,9 @@ planner::Strategy ParseStrategyFlag(const std::string& name) {
   throw ConfigError("--strategy '" + name +
                     "': expected paper, paper-predicted, nearest-frontier or gain-distance");
 }
-
-void PrepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "cannot create output directory: " + ec.message());
-  const auto probe = std::filesystem::path(dir) / ".fleetmap_write_probe";
-  if (!std::ofstream(probe)) throw InputError(dir, "output directory is not writable");
-  std::filesystem::remove(probe, ec);
-}
-
 std::string OutPath(const ExploreArgs& args, const char* name) {
   return (std::filesystem::path(args.out_dir) / name).string();
 }
-
-void WriteJson(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw InputError(path, "cannot write file");
-}
-
 std::string Number(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
@@ -107,7 +91,7 @@ int RunExplore(const ExploreArgs& args) {
       args.config_path.empty() ? config::SensorConfig{} : config::LoadSensorConfig(args.config_path);
   world::World world = world::LoadWorld(args.world_path);
   if (world.name.empty()) world.name = std::filesystem::path(args.world_path).stem().string();
-  PrepareOutDir(args.out_dir);
+  PrepareOutputDir(args.out_dir);
 
   const auto start = std::chrono::steady_clock::now();
   exploration::ExplorationRun run(world, sensors, options);
@@ -128,8 +112,8 @@ int RunExplore(const ExploreArgs& args) {
   metrics_json["world"] = world.name;
   metrics_json["strategy"] = args.strategy;
   metrics_json["seed"] = args.seed;
-  WriteJson(OutPath(args, "metrics.json"), metrics_json);
-  WriteJson(OutPath(args, "map.json"), exploration::MapToJson(run));
+  WriteJsonFile(OutPath(args, "metrics.json"), metrics_json);
+  WriteJsonFile(OutPath(args, "map.json"), exploration::MapToJson(run));
   exploration::DrawExploration(run, Caption(run.world(), args, metrics))
       .Save(OutPath(args, "map.svg"));
   spdlog::info("explore: {} ({}): coverage {:.2f} %, {} steps, {} sensing operations, {:.1f} m, "

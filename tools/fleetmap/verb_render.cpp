@@ -24,6 +24,7 @@
 #include "shared/viz/scene.hpp"
 #include "shared/world/load_world.hpp"
 #include "shared/world/reachable_space.hpp"
+#include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/verbs.hpp"
 
 namespace fleetmap::cli {
@@ -253,9 +254,7 @@ int RunRender(const RenderArgs& args) {
   if (world.name.empty()) world.name = std::filesystem::path(args.world_path).stem().string();
   const geometry::Pose2 pose = ChoosePose(world, args);
   const Perception p = Perceive(world, sensors, pose, args.seed);
-  std::error_code ec;
-  std::filesystem::create_directories(args.out_dir, ec);
-  if (ec) throw InputError(args.out_dir, "cannot create output directory: " + ec.message());
+  PrepareOutputDir(args.out_dir);
   const std::string world_svg = RenderWorldSvg(world, pose, args);
   const std::string scan_svg = RenderScanSvg(world, pose, p, args);
   spdlog::info("render: world '{}', pose {}: {} returns, {} lines, region {}", world.name,

@@ -30,6 +30,7 @@
 #include "shared/perception/line_fitter.hpp"
 #include "shared/perception/scan_matcher.hpp"
 #include "shared/viz/scene.hpp"
+#include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/verbs.hpp"
 
 namespace fleetmap::cli {
@@ -281,23 +282,6 @@ void WriteErrorHistogramSvg(const ScanArgs& args, const MatchStats& m) {
                           " pairs, median " + std::to_string(q.median * 100).substr(0, 4) + " cm, last bin >= 10 cm)");
   doc.Save(OutPath(args, "match_errors.svg"));
 }
-
-void WriteJson(const std::string& path, const nlohmann::json& j) {
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw InputError(path, "cannot write file");
-}
-
-// Creates the output directory if missing and checks that a file can be written in it.
-void PrepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "cannot create output directory: " + ec.message());
-  const auto probe = std::filesystem::path(dir) / ".fleetmap_write_probe";
-  if (!std::ofstream(probe)) throw InputError(dir, "output directory is not writable");
-  std::filesystem::remove(probe, ec);
-}
-
 int RunScan(const ScanArgs& args) {
   if (!(args.perturb_m >= 0.0) || !(args.perturb_deg >= 0.0))
     throw ConfigError("--perturb-m and --perturb-deg must be >= 0");
@@ -307,13 +291,13 @@ int RunScan(const ScanArgs& args) {
   else if (args.beam_layout != "carmen") throw ConfigError("--beam-layout must be 'carmen' or 'span'");
   const Log log = io::ReadCarmenLog(args.log_path, read);
   if (log.size() < 2) throw InputError(args.log_path, "need at least two FLASER scans to match");
-  PrepareOutDir(args.out_dir);
+  PrepareOutputDir(args.out_dir);
   spdlog::info("scan: {}: {} scans, {} beams each", args.log_path, log.size(), log.front().scan.size());
   const FitStats fit = FitAll(log);
   spdlog::info("scan: line fitting {:.2f} lines/scan, {:.0f} scans/s", fit.lines_per_scan, fit.scans_per_s);
   const MatchStats match = MatchPairs(log, args);
   const nlohmann::json metrics = MetricsJson(args, log, fit, match);
-  WriteJson(OutPath(args, "scan_metrics.json"), metrics);
+  WriteJsonFile(OutPath(args, "scan_metrics.json"), metrics);
   WriteFirstScanSvg(args, log, fit);
   WriteTrajectorySvg(args, log);
   WriteErrorHistogramSvg(args, match);
