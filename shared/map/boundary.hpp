@@ -5,6 +5,7 @@
 // cleaning with Clipper and relabelling, and the FREE chains (paper: the free edges).
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "shared/geometry/labelled_polygon.hpp"
@@ -111,5 +112,8 @@ Chains ExtractFreeChains(const std::vector<TaggedPolygon>& polygons, double min_
 // direction), or a fresh id from next_id.
 void AssignIds(std::vector<FreeEdge>& chains, const std::vector<FreeEdge>& previous,
                double tolerance_m, std::uint64_t& next_id);
+
+// The robot with the largest share of length (ties: the smallest id); 0 when empty.
+std::uint32_t MajorityRobot(const std::map<std::uint32_t, double>& length_by_robot);
 
 }  // namespace fleetmap::map::detail

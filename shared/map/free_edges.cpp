@@ -21,11 +21,6 @@ geometry::Vec2 FreeEdge::Midpoint() const {
 
 namespace detail {
 
-namespace {
-
-using geometry::EdgeKind;
-
-// The chain's robot: the one whose edges make up most of its length.
 std::uint32_t MajorityRobot(const std::map<std::uint32_t, double>& length_by_robot) {
   std::uint32_t best = 0;
   double best_len = -1.0;
@@ -36,6 +31,10 @@ std::uint32_t MajorityRobot(const std::map<std::uint32_t, double>& length_by_rob
     }
   return best;
 }
+
+namespace {
+
+using geometry::EdgeKind;
 
 void AddChains(const TaggedRing& ring, double min_length_m, Chains& out) {
   const std::size_t n = ring.vertices.size();

@@ -172,14 +172,7 @@ std::uint32_t MainRobot(const detail::TaggedPolygon& polygon) {
   };
   add(polygon.outer);
   for (const auto& h : polygon.holes) add(h);
-  std::uint32_t best = 0;
-  double best_len = -1.0;
-  for (const auto& [robot, len] : share)
-    if (len > best_len) {
-      best = robot;
-      best_len = len;
-    }
-  return best;
+  return detail::MajorityRobot(share);
 }
 
 }  // namespace
