@@ -6,14 +6,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "central_planner/core/option_checks.hpp"
+
 namespace fleetmap::planner {
 namespace {
 
-void RequireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("sampler: ") + name + " must be finite and >= 0");
-  }
-}
+constexpr const char* kOwner = "sampler";
 
 // The chain with cumulative arc lengths and, per segment, the sign of the normal that points
 // into the explored region (+1: left of the chain's direction).
@@ -135,17 +133,17 @@ void Validate(const SamplerOptions& options) {
   if (options.max_draws_per_edge < options.samples_per_edge) {
     throw std::invalid_argument("sampler: max_draws_per_edge must be >= samples_per_edge");
   }
-  RequireNonNegative(options.band_min_m, "band_min_m");
-  RequireNonNegative(options.band_max_m, "band_max_m");
+  RequireNonNegative(kOwner, options.band_min_m, "band_min_m");
+  RequireNonNegative(kOwner, options.band_max_m, "band_max_m");
   if (options.band_max_m < options.band_min_m) {
     throw std::invalid_argument("sampler: band_max_m must be >= band_min_m");
   }
-  RequireNonNegative(options.wall_clearance_m, "wall_clearance_m");
-  RequireNonNegative(options.d_l_search_m, "d_l_search_m");
+  RequireNonNegative(kOwner, options.wall_clearance_m, "wall_clearance_m");
+  RequireNonNegative(kOwner, options.d_l_search_m, "d_l_search_m");
   if (options.d_l_search_m < options.wall_clearance_m) {
     throw std::invalid_argument("sampler: d_l_search_m must be >= wall_clearance_m");
   }
-  RequireNonNegative(options.sight_tolerance_m, "sight_tolerance_m");
+  RequireNonNegative(kOwner, options.sight_tolerance_m, "sight_tolerance_m");
 }
 
 void SampleNearFreeEdge(const SelectionScene& scene, const SceneIndex& index,

@@ -5,42 +5,32 @@
 #include <stdexcept>
 #include <string>
 
+#include "central_planner/core/option_checks.hpp"
+
 namespace fleetmap::planner {
 namespace {
 
-void RequireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("uncertainty: ") + name +
-                                " must be finite and >= 0, got " + std::to_string(value));
-  }
-}
-
-void RequireFactor(double value, const char* name) {
-  if (!(value >= 0.0 && value <= 1.0)) {
-    throw std::invalid_argument(std::string("uncertainty: ") + name + " must be in [0, 1], got " +
-                                std::to_string(value));
-  }
-}
+constexpr const char* kOwner = "uncertainty";
 
 }  // namespace
 
 void Validate(const UncertaintyOptions& options) {
-  RequireNonNegative(options.distance_coefficient, "distance_coefficient");
-  RequireNonNegative(options.rotation_coefficient, "rotation_coefficient");
-  RequireFactor(options.scan_match_factor, "scan_match_factor");
-  RequireFactor(options.landmark_factor, "landmark_factor");
-  RequireNonNegative(options.minimum, "minimum");
+  RequireNonNegative(kOwner, options.distance_coefficient, "distance_coefficient");
+  RequireNonNegative(kOwner, options.rotation_coefficient, "rotation_coefficient");
+  RequireFraction(kOwner, options.scan_match_factor, "scan_match_factor");
+  RequireFraction(kOwner, options.landmark_factor, "landmark_factor");
+  RequireNonNegative(kOwner, options.minimum, "minimum");
 }
 
 UncertaintyModel::UncertaintyModel(UncertaintyOptions options, double initial_gamma)
     : options_(options) {
   Validate(options_);
-  RequireNonNegative(initial_gamma, "initial_gamma");
+  RequireNonNegative(kOwner, initial_gamma, "initial_gamma");
   base_ = std::max(initial_gamma, options_.minimum);
 }
 
 void UncertaintyModel::Move(double distance_m, double rotation_rad) {
-  RequireNonNegative(distance_m, "distance_m");
+  RequireNonNegative(kOwner, distance_m, "distance_m");
   if (!std::isfinite(rotation_rad)) {
     throw std::invalid_argument("uncertainty: rotation_rad must be finite");
   }

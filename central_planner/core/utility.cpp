@@ -5,22 +5,19 @@
 #include <stdexcept>
 #include <string>
 
+#include "central_planner/core/option_checks.hpp"
+
 namespace fleetmap::planner {
 namespace {
 
-void RequireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("utility: ") + name + " must be finite and >= 0, got " +
-                                std::to_string(value));
-  }
-}
+constexpr const char* kOwner = "utility";
 
 void CheckTerms(const UtilityTerms& terms) {
-  RequireNonNegative(terms.s, "s");
-  RequireNonNegative(terms.s_v, "s_v");
-  RequireNonNegative(terms.l_v, "l_v");
-  RequireNonNegative(terms.gamma, "gamma");
-  RequireNonNegative(terms.d_l, "d_l");
+  RequireNonNegative(kOwner, terms.s, "s");
+  RequireNonNegative(kOwner, terms.s_v, "s_v");
+  RequireNonNegative(kOwner, terms.l_v, "l_v");
+  RequireNonNegative(kOwner, terms.gamma, "gamma");
+  RequireNonNegative(kOwner, terms.d_l, "d_l");
   if (!std::isfinite(terms.theta)) {
     throw std::invalid_argument("utility: theta must be finite");
   }
@@ -43,15 +40,15 @@ double LogPlusExp(double a, double b) {
 }  // namespace
 
 void Validate(const UtilityOptions& options) {
-  RequireNonNegative(options.scale_l_v, "scale_l_v");
-  RequireNonNegative(options.scale_s, "scale_s");
-  RequireNonNegative(options.scale_s_v, "scale_s_v");
-  RequireNonNegative(options.scale_theta, "scale_theta");
-  RequireNonNegative(options.scale_gamma, "scale_gamma");
-  RequireNonNegative(options.scale_sqrt_s, "scale_sqrt_s");
-  RequireNonNegative(options.scale_landmarks, "scale_landmarks");
-  RequireNonNegative(options.scale_n_e, "scale_n_e");
-  RequireNonNegative(options.f_min_threshold_m, "f_min_threshold_m");
+  RequireNonNegative(kOwner, options.scale_l_v, "scale_l_v");
+  RequireNonNegative(kOwner, options.scale_s, "scale_s");
+  RequireNonNegative(kOwner, options.scale_s_v, "scale_s_v");
+  RequireNonNegative(kOwner, options.scale_theta, "scale_theta");
+  RequireNonNegative(kOwner, options.scale_gamma, "scale_gamma");
+  RequireNonNegative(kOwner, options.scale_sqrt_s, "scale_sqrt_s");
+  RequireNonNegative(kOwner, options.scale_landmarks, "scale_landmarks");
+  RequireNonNegative(kOwner, options.scale_n_e, "scale_n_e");
+  RequireNonNegative(kOwner, options.f_min_threshold_m, "f_min_threshold_m");
   if (!(options.f_min_low > 0.0 && options.f_min_low <= 1.0)) {
     throw std::invalid_argument("utility: f_min_low must be in (0, 1], got " +
                                 std::to_string(options.f_min_low));

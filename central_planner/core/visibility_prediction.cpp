@@ -4,15 +4,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "central_planner/core/option_checks.hpp"
+
 namespace fleetmap::planner {
 namespace {
 
-void RequireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(std::string("visibility prediction: ") + name +
-                                " must be finite and >= 0");
-  }
-}
+constexpr const char* kOwner = "visibility prediction";
 
 // The turn at vertex b of the path a -> b -> c, in [0, pi].
 double TurnAngle(const geometry::Vec2& a, const geometry::Vec2& b, const geometry::Vec2& c) {
@@ -42,9 +39,9 @@ void AddRingFeatures(const geometry::LabelledRing& ring, double min_angle,
 }  // namespace
 
 void Validate(const VisibilityPredictionOptions& options) {
-  RequireNonNegative(options.min_corner_angle_rad, "min_corner_angle_rad");
-  RequireNonNegative(options.feature_tolerance_m, "feature_tolerance_m");
-  RequireNonNegative(options.landmark_tolerance_m, "landmark_tolerance_m");
+  RequireNonNegative(kOwner, options.min_corner_angle_rad, "min_corner_angle_rad");
+  RequireNonNegative(kOwner, options.feature_tolerance_m, "feature_tolerance_m");
+  RequireNonNegative(kOwner, options.landmark_tolerance_m, "landmark_tolerance_m");
 }
 
 std::vector<BoundaryFeature> BoundaryFeatures(const std::vector<geometry::LabelledPolygon>& map,
