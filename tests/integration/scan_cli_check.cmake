@@ -9,7 +9,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "fleetmap scan failed (${rc}):\n${err}")
 endif()
 file(READ "${OUT}/scan_metrics.json" json)
-foreach(key log scans pairs lines_per_scan rms_residual_m fit_scans_per_s refused)
+foreach(key log scans model_scans pairs lines_per_scan rms_residual_m fit_scans_per_s refused)
   string(JSON value ERROR_VARIABLE jerr GET "${json}" ${key})
   if(jerr)
     message(FATAL_ERROR "scan_metrics.json lacks '${key}': ${jerr}")
@@ -39,6 +39,31 @@ foreach(svg scan_first.svg trajectory.svg)
     message(FATAL_ERROR "missing ${OUT}/${svg}")
   endif()
 endforeach()
+
+string(JSON model_scans GET "${json}" model_scans)
+if(NOT model_scans EQUAL 1)
+  message(FATAL_ERROR "default model_scans should be 1, got ${model_scans}")
+endif()
+
+# A model of the 4 scans before each matched one: the same pairs, the count recorded, and the
+# median error still plausible; 0 scans is refused with exit 2 naming the flag.
+execute_process(COMMAND "${FLEETMAP}" scan --log "${LOG}" --out "${OUT}/m4" --max-scans 80 --model-scans 4
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "fleetmap scan --model-scans 4 failed (${rc}):\n${err}")
+endif()
+file(READ "${OUT}/m4/scan_metrics.json" json4)
+string(JSON model_scans4 GET "${json4}" model_scans)
+string(JSON pairs4 GET "${json4}" pairs)
+string(JSON err_median4 GET "${json4}" match_error_m median)
+if(NOT model_scans4 EQUAL 4 OR NOT pairs4 EQUAL 79 OR err_median4 GREATER 0.05)
+  message(FATAL_ERROR "--model-scans 4: model_scans ${model_scans4}, pairs ${pairs4}, median ${err_median4} m")
+endif()
+execute_process(COMMAND "${FLEETMAP}" scan --log "${LOG}" --out "${OUT}/m0" --model-scans 0
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--model-scans")
+  message(FATAL_ERROR "--model-scans 0: expected exit 2 naming the flag, got ${rc}: ${err}")
+endif()
 
 # Bad input: a missing log and a malformed one give exit status 2 and name the file.
 execute_process(COMMAND "${FLEETMAP}" scan --log "${OUT}/no-such.log" --out "${OUT}/x"

@@ -1,8 +1,9 @@
 // `fleetmap scan`: replays a real CARMEN log (Radish "-corrected" logs) through line fitting
 // (paper 3.2) and scan matching by the partial Hausdorff distance (paper 3.3), ARCHITECTURE.md
 // "Command-line and output contract". Every scan is line-fitted; every consecutive pair is
-// matched, the model being the previous scan placed by its logged pose and the guess the
-// current logged pose perturbed (seeded); the error is the matched pose against the logged one.
+// matched, the model being the previous scan (or the previous --model-scans scans) placed by its
+// logged pose and the guess the current logged pose perturbed (seeded); the error is the matched
+// pose against the logged one.
 // As that error also holds the logged poses' own error, a reference-free figure is added: the
 // loop closure of three matches, (i-2 -> i-1) then (i-1 -> i) against a direct (i-2 -> i).
 // Writes DIR/scan_metrics.json, DIR/scan_first.svg, DIR/trajectory.svg, DIR/match_errors.svg.
@@ -49,6 +50,7 @@ struct ScanArgs {
   double perturb_m = 0.2;
   double perturb_deg = 5.0;
   std::string beam_layout = "carmen";  // io::CarmenBeamLayout: carmen | span
+  std::size_t model_scans = 1;  // scans before the matched one that form the model
 };
 
 struct Quantiles {
@@ -148,7 +150,11 @@ MatchStats MatchPairs(const Log& log, const ScanArgs& args) {
   for (std::size_t i = 1; i < log.size(); ++i) {
     const Pose2 guess = Perturb(log[i].pose, args.perturb_m, args.perturb_deg * std::numbers::pi / 180, rng);
     const auto scan = log[i].scan.ReturnPoints();
-    const auto model = ToWorld(log[i - 1].scan.ReturnPoints(), log[i - 1].pose);
+    std::vector<Vec2> model;
+    for (std::size_t k = i - std::min(i, args.model_scans); k < i; ++k) {
+      const auto pts = ToWorld(log[k].scan.ReturnPoints(), log[k].pose);
+      model.insert(model.end(), pts.begin(), pts.end());
+    }
     const auto t0 = Clock::now();
     const perception::MatchResult r = matcher.Match(scan, model, guess);
     stats.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
@@ -179,6 +185,7 @@ nlohmann::json MetricsJson(const ScanArgs& args, const Log& log, const FitStats&
   }
   return {{"log", args.log_path},
           {"scans", log.size()},
+          {"model_scans", args.model_scans},
           {"pairs", m.error_m.size()},
           {"lines_per_scan", fit.lines_per_scan},
           {"rms_residual_m", fit.rms_residual_m},
@@ -326,6 +333,10 @@ void AddScanVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--perturb-deg", args->perturb_deg, "largest guess rotation, degrees")->capture_default_str();
   cmd->add_option("--beam-layout", args->beam_layout,
                   "FLASER beam angles: carmen (CARMEN's SICK steps) or span (fov/(n-1))")->capture_default_str();
+  cmd->add_option("--model-scans", args->model_scans,
+                  "scans before the matched one, placed by their logged poses, that form the model")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{50}));
   cmd->callback([&run, args] { run = [args] { return RunScan(*args); }; });
 }
 
