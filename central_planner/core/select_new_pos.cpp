@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,15 +27,43 @@ SelectResult Failure(SelectStatus status, std::string reason, const GeometricSco
   return out;
 }
 
+// The order in which the robot visits the m best in glimpse mode: greedy nearest neighbour
+// (straight-line distance) from `start`, so that one decision's glimpses form a short tour
+// instead of the ranking's zigzag. The ranking itself, and so MAXIMIZE's ties, is unchanged.
+std::vector<std::size_t> TourOrder(const std::vector<ScoredCandidate>& best, geometry::Vec2 start) {
+  std::vector<std::size_t> order;
+  std::vector<bool> visited(best.size(), false);
+  while (order.size() < best.size()) {
+    std::size_t next = best.size();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < best.size(); ++i) {
+      const double d = (best[i].candidate.pose.Translation() - start).norm();
+      if (!visited[i] && (next == best.size() || d < nearest)) {
+        next = i;
+        nearest = d;
+      }
+    }
+    visited[next] = true;
+    order.push_back(next);
+    start = best[next].candidate.pose.Translation();
+  }
+  return order;
+}
+
 // Step 2: the perceptual terms for each of the m best, then log T in full.
-void AddPerception(const SelectionScene& scene, const SceneIndex& index,
+void AddPerception(const SelectionScene& scene, const SceneIndex& index, const RobotContext& robot,
                    const SelectOptions& options, const GlimpseFn& glimpse,
                    std::vector<ScoredCandidate>& best, double& glimpse_distance) {
   std::vector<BoundaryFeature> features;
+  std::vector<std::size_t> order(best.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (options.mode == PerceptionMode::kPredicted) {
     features = BoundaryFeatures(scene.labelled, options.prediction);
+  } else {
+    order = TourOrder(best, robot.pose.Translation());
   }
-  for (ScoredCandidate& c : best) {
+  for (const std::size_t i : order) {
+    ScoredCandidate& c = best[i];
     if (options.mode == PerceptionMode::kPredicted) {
       const PredictedPerception seen =
           PredictPerception(c.candidate.pose, scene.landmarks, features, index.boundary,
@@ -174,7 +203,7 @@ SelectResult SelectNewPos(const SelectionScene& scene, const RobotContext& robot
   for (ScoredCandidate& c : best) c.score = c.log_t_step1;
   std::vector<ScoredCandidate> step1_best = best;
   double glimpse_distance = 0.0;
-  AddPerception(scene, index, options, glimpse, best, glimpse_distance);
+  AddPerception(scene, index, robot, options, glimpse, best, glimpse_distance);
   SelectResult out = Maximize(best, scoring, options);
   out.step1_best = std::move(step1_best);
   out.glimpse_distance_m = glimpse_distance;

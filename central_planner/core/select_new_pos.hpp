@@ -39,8 +39,9 @@ struct GlimpseResult {
   double travelled_m = 0.0;
 };
 
-// Provided by the exploration loop: moves the robot to the pose and perceives. Called in
-// the order of the step-1 ranking.
+// Provided by the exploration loop: moves the robot to the pose and perceives. Called once
+// per candidate of the m best, in tour order (nearest neighbour from the robot, then from each
+// glimpse position): the robot goes on from one glimpse to the next.
 using GlimpseFn = std::function<GlimpseResult(const geometry::Pose2&)>;
 
 struct SelectOptions {

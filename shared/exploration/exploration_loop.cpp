@@ -78,10 +78,8 @@ ExplorationRun::Sensed ExplorationRun::Sense(bool glimpse) {
   if (has_milestone_ && driven_path_.size() >= 2)
     map_.AddRoadmapEdge(last_milestone_, out.milestone, driven_path_);
   driven_path_ = {belief_->estimate().Translation()};
-  if (!glimpse) {
-    last_milestone_ = out.milestone;
-    has_milestone_ = true;
-  }
+  last_milestone_ = out.milestone;  // glimpses too: the robot goes on from there
+  has_milestone_ = true;
   last_region_ = out.region;
   return out;
 }

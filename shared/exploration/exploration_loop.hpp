@@ -5,7 +5,7 @@
 //   2. M.add(P_n)                       union map, landmarks, roadmap milestone
 //   3. U_f <- ID_UNXP_AREAS(M)          the map's free edges
 //   4. U_f empty: return M, OK; else (a) SELECT_NEW_POS (planner::SelectWithStrategy; the
-//      glimpse callback really drives the robot to a candidate, perceives and comes back),
+//      glimpse callback really drives the robot to each of the m best in turn and perceives),
 //      (b) NOVALID: return M, NOK with the reason, (c) R.move along the admissible path inside
 //      the safe region C_r- (paper section 4), (d) goto 1.
 // The ground truth (simulated_robot.hpp) and what the robot knows (robot_belief.hpp) are kept

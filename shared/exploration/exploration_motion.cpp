@@ -21,10 +21,12 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-// The path a robot retraces: the same waypoints in reverse order.
-std::vector<geometry::Vec2> Reversed(std::vector<geometry::Vec2> path) {
-  std::reverse(path.begin(), path.end());
-  return path;
+// Where a path from the robot at `here` is planned from (`decision`: ExplorationRun::Decision,
+// private to the loop): `here` inside the decision's safe region C_r-, else the decision's
+// anchor (a point of C_r- a straight hop away), else `here`.
+geometry::Vec2 PlanningStart(const auto& decision, const geometry::Vec2& here) {
+  if (geometry::Contains(decision.safe_region, here) || !decision.has_anchor) return here;
+  return decision.anchor;
 }
 
 // `path` with `start` in front unless it already starts there.
@@ -63,12 +65,15 @@ planner::SelectResult ExplorationRun::Select(Decision& decision) {
   return out;
 }
 
+// One glimpse of the decision's tour (planner::GlimpseFn): from where the robot stands (the
+// decision point or the previous glimpse) to `target`, and perceive; the robot stays there, and
+// MoveTo re-plans from the last glimpse to the winner.
 planner::GlimpseResult ExplorationRun::Glimpse(const Decision& decision,
                                                const geometry::Pose2& target) {
   const auto start = Clock::now();
   planner::GlimpseResult out;
-  const geometry::Pose2 home = belief_->estimate();
-  const geometry::Vec2 from = decision.has_anchor ? decision.anchor : home.Translation();
+  const geometry::Vec2 here = belief_->estimate().Translation();
+  const geometry::Vec2 from = PlanningStart(decision, here);
   const planner::PathResult there = decision.planner->ShortestPath(from, target.Translation());
   if (!there.ok()) {
     out.reached = false;
@@ -77,20 +82,12 @@ planner::GlimpseResult ExplorationRun::Glimpse(const Decision& decision,
   }
   const double before = distance_m_;
   CheckPlannedPath(decision, there.waypoints);
-  Drive(From(home.Translation(), there.waypoints), target.theta);
+  Drive(From(here, there.waypoints), target.theta);
   const Sensed seen = Sense(true);
   pending_regions_.push_back(seen.region);  // integrated after the decision
   for (const messages::LandmarkObservation& l : seen.region.landmarks)
     out.p.push_back(l.probability);
   out.n_e = seen.region.corners + seen.region.end_points;
-  // Come back to where the decision is being taken.
-  const planner::PathResult back =
-      decision.planner->ShortestPath(belief_->estimate().Translation(), from);
-  std::vector<geometry::Vec2> back_path = back.ok() ? back.waypoints : Reversed(there.waypoints);
-  CheckPlannedPath(decision, back_path);
-  back_path.push_back(home.Translation());
-  Drive(From(belief_->estimate().Translation(), back_path), home.theta);
-  driven_path_ = {belief_->estimate().Translation()};
   out.travelled_m = distance_m_ - before;
   glimpse_distance_m_ += out.travelled_m;
   ++glimpses_;
@@ -102,16 +99,14 @@ planner::GlimpseResult ExplorationRun::Glimpse(const Decision& decision,
 void ExplorationRun::MoveTo(const Decision& decision, const planner::SelectResult& selected) {
   std::vector<geometry::Vec2> path = selected.path;
   const geometry::Vec2 here = belief_->estimate().Translation();
-  const geometry::Vec2 from = decision.has_anchor ? decision.anchor : here;
-  // After glimpses the robot stands near, not exactly at, where it decided: re-plan.
+  // After glimpses the robot stands at the last one: re-plan from there.
   if (glimpses_in_decision_ > 0 || path.empty()) {
-    geometry::Vec2 start = here;
-    if (!geometry::Contains(decision.safe_region, here)) start = from;
     const planner::PathResult again =
-        decision.planner->ShortestPath(start, selected.pose.Translation());
+        decision.planner->ShortestPath(PlanningStart(decision, here), selected.pose.Translation());
     if (again.ok()) path = again.waypoints;
   }
-  if (path.empty()) path = {from, selected.pose.Translation()};
+  if (path.empty())
+    path = {decision.has_anchor ? decision.anchor : here, selected.pose.Translation()};
   CheckPlannedPath(decision, path);
   Drive(From(here, path), selected.pose.theta);
 }

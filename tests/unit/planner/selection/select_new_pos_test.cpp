@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -149,6 +150,52 @@ TEST(SelectNewPosTest, GlimpsesReRankInStep2AndTheirCostIsCounted) {
   EXPECT_EQ(r.step1_best.front().candidate.edge_id, 2u);
   EXPECT_EQ(r.sampled_edge_id, 1u);
   EXPECT_GT(r.glimpse_distance_m, 4.0);
+}
+
+TEST(SelectNewPosTest, GlimpsesAreVisitedAsANearestNeighbourTour) {
+  const auto data = Corridor();
+  const RobotContext robot{{5.15, 2.0, std::numbers::pi / 2}, 0.0, 1};
+  SelectOptions options = RerankOptions();
+  options.mode = PerceptionMode::kGlimpse;
+  options.m_best = 8;
+  std::vector<geometry::Vec2> visited;
+  const GlimpseFn glimpse = [&](const geometry::Pose2& pose) {
+    visited.push_back(pose.Translation());
+    return GlimpseResult{};
+  };
+  Rng rng = MakeRng(21);
+  const SelectResult r = SelectNewPos(data.Scene(), robot, options, rng, glimpse);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  ASSERT_EQ(visited.size(), r.step1_best.size());
+  ASSERT_GE(visited.size(), 3u);
+  // Every candidate once, each the nearest of those left to where the last glimpse stood.
+  std::vector<geometry::Vec2> left;
+  for (const ScoredCandidate& c : r.step1_best) left.push_back(c.candidate.pose.Translation());
+  geometry::Vec2 at = robot.pose.Translation();
+  double tour = 0.0;
+  for (const geometry::Vec2& v : visited) {
+    double nearest = std::numeric_limits<double>::infinity();
+    std::size_t index = left.size();
+    for (std::size_t i = 0; i < left.size(); ++i)
+      if ((left[i] - at).norm() < nearest) {
+        nearest = (left[i] - at).norm();
+        index = i;
+      }
+    ASSERT_LT(index, left.size());
+    EXPECT_NEAR((v - at).norm(), nearest, 1e-9);
+    left.erase(left.begin() + long(index));
+    tour += (v - at).norm();
+    at = v;
+  }
+  EXPECT_TRUE(left.empty());
+  // Shorter than visiting them in the ranking's order.
+  double ranked = 0.0;
+  at = robot.pose.Translation();
+  for (const ScoredCandidate& c : r.step1_best) {
+    ranked += (c.candidate.pose.Translation() - at).norm();
+    at = c.candidate.pose.Translation();
+  }
+  EXPECT_LE(tour, ranked);
 }
 
 TEST(SelectNewPosTest, UnreachedGlimpsesAreNoValidCandidate) {
