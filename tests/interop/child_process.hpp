@@ -96,11 +96,14 @@ class ChildProcess {
   int out_fd_ = -1;
 };
 
-// A random DDS domain id in [200, 232], away from the fleet default (42) and from the unit tests'
-// 100 + pid % 100 (STYLE.md: DDS tests on a random domain id).
-inline int RandomDomain() {
+// A random DDS domain id in [first, first + count), inside the interop tests' 200..232, away
+// from the fleet default (42) and from the unit tests' 100 + pid % 100 (STYLE.md: DDS tests on a
+// random domain id). Each interop test has a range of its own, because ctest runs them side by
+// side: echo_cli_test 200..215, cyclone_interop_test 216..223, tshark_topics_check 224..232
+// (two tests on one domain once read each other's samples).
+inline int RandomDomain(int first, int count) {
   std::random_device device;
-  return 200 + static_cast<int>(device() % 33);
+  return first + static_cast<int>(device() % static_cast<unsigned>(count));
 }
 
 // The lines of `text`, without empty ones.

@@ -75,7 +75,7 @@ void ExpectMap(const json& got, const messages::MapUpdate& want) {
 class CycloneInteropTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CycloneInteropTest, CycloneDecodesWhatFastDdsPublished) {
-  const int domain = RandomDomain();
+  const int domain = RandomDomain(216, 8);  // 216..223 (child_process.hpp)
   ChildProcess publisher(
       {FLEETMAP_TEST_PUBLISHER, "--domain", std::to_string(domain), "--regions",
        std::to_string(kRegions), "--robot-id", std::to_string(kRobot), "--map-version",

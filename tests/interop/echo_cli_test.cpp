@@ -18,6 +18,8 @@ namespace {
 
 using message_json::Json;
 
+int EchoDomain() { return RandomDomain(200, 16); }  // 200..215 (child_process.hpp)
+
 std::vector<std::string> PublisherArgs(int domain, const std::string& wait_for, int readers) {
   return {FLEETMAP_TEST_PUBLISHER,
           "--domain",
@@ -46,7 +48,7 @@ std::vector<std::string> EchoArgs(const std::string& topic, int domain,
 }
 
 TEST(EchoCliTest, RegionsPrintAsJsonEqualToWhatWasPublished) {
-  const int domain = RandomDomain();
+  const int domain = EchoDomain();
   ChildProcess publisher(PublisherArgs(domain, "region", 1), {});
   ChildProcess echo(EchoArgs("fleetmap/robot/region", domain, {"--count", "3", "--timeout", "30"}),
                     {});
@@ -61,7 +63,7 @@ TEST(EchoCliTest, RegionsPrintAsJsonEqualToWhatWasPublished) {
 }
 
 TEST(EchoCliTest, ShortNamesSelectTheMapAndStatusTopics) {
-  const int domain = RandomDomain();
+  const int domain = EchoDomain();
   ChildProcess publisher(PublisherArgs(domain, "map,status", 1), {});
   ChildProcess map(EchoArgs("map", domain, {"--count", "1", "--timeout", "30"}), {});
   ChildProcess status(EchoArgs("status", domain, {"--count", "1", "--timeout", "30"}), {});
@@ -77,13 +79,13 @@ TEST(EchoCliTest, ShortNamesSelectTheMapAndStatusTopics) {
 }
 
 TEST(EchoCliTest, TimeoutWithoutSamplesExitsOneAndPrintsNothing) {
-  ChildProcess echo(EchoArgs("assignment", RandomDomain(), {"--timeout", "1"}), {});
+  ChildProcess echo(EchoArgs("assignment", EchoDomain(), {"--timeout", "1"}), {});
   EXPECT_EQ(echo.ReadAll(), "");
   EXPECT_EQ(echo.Wait(), 1);
 }
 
 TEST(EchoCliTest, CtrlCStopsCleanly) {
-  ChildProcess echo(EchoArgs("state", RandomDomain(), {}), {}, true);
+  ChildProcess echo(EchoArgs("state", EchoDomain(), {}), {}, true);
   const auto started = echo.ReadUntil("Ctrl-C stops");
   ASSERT_NE(started.find("Ctrl-C stops"), std::string::npos) << started;
   echo.Signal(SIGINT);
@@ -93,7 +95,7 @@ TEST(EchoCliTest, CtrlCStopsCleanly) {
 }
 
 TEST(EchoCliTest, BadTopicExitsTwoAndListsTheValidNames) {
-  ChildProcess echo(EchoArgs("fleetmap/robot/regions", RandomDomain(), {}), {}, true);
+  ChildProcess echo(EchoArgs("fleetmap/robot/regions", EchoDomain(), {}), {}, true);
   const auto out = echo.ReadAll();
   EXPECT_EQ(echo.Wait(), 2);
   EXPECT_NE(out.find("unknown topic 'fleetmap/robot/regions'"), std::string::npos) << out;
@@ -105,7 +107,7 @@ TEST(EchoCliTest, BadTopicExitsTwoAndListsTheValidNames) {
 }
 
 TEST(EchoCliTest, MissingProfileFileExitsTwoNamingIt) {
-  ChildProcess echo(EchoArgs("map", RandomDomain(), {"--profiles", "/nonexistent/profiles.xml"}),
+  ChildProcess echo(EchoArgs("map", EchoDomain(), {"--profiles", "/nonexistent/profiles.xml"}),
                     {}, true);
   const auto out = echo.ReadAll();
   EXPECT_EQ(echo.Wait(), 2);

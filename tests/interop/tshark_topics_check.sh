@@ -9,7 +9,7 @@ set -u
 publisher=${1:?publisher} fleetmap=${2:?fleetmap} out=${3:?out dir}
 mkdir -p "$out"
 pcap="$out/rtps_lo.pcapng" log="$out/tshark.log"
-domain=$((200 + RANDOM % 33))
+domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
 base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
 profile=fleetmap_loopback_udp_only
 

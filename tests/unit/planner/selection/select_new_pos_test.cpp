@@ -106,6 +106,15 @@ SelectOptions RerankOptions() {
   return options;
 }
 
+// RerankOptions in glimpse mode with the m best, and the robot in the corridor both use.
+SelectOptions GlimpseOptions(std::size_t m_best) {
+  SelectOptions options = RerankOptions();
+  options.mode = PerceptionMode::kGlimpse;
+  options.m_best = m_best;
+  return options;
+}
+const RobotContext kCorridorRobot{{5.15, 2.0, std::numbers::pi / 2}, 0.0, 1};
+
 TEST(SelectNewPosTest, PredictedLandmarksReRankInStep2) {
   auto data = Corridor();
   data.landmarks = {{7, "poster", 0.9, {1.0, 0.0}}};
@@ -129,10 +138,8 @@ TEST(SelectNewPosTest, PredictedLandmarksReRankInStep2) {
 
 TEST(SelectNewPosTest, GlimpsesReRankInStep2AndTheirCostIsCounted) {
   const auto data = Corridor();
-  const RobotContext robot{{5.15, 2.0, std::numbers::pi / 2}, 0.0, 1};
-  SelectOptions options = RerankOptions();
-  options.mode = PerceptionMode::kGlimpse;
-  options.m_best = 60;
+  const RobotContext& robot = kCorridorRobot;
+  const SelectOptions options = GlimpseOptions(60);
   geometry::Vec2 at = robot.pose.Translation();
   int calls = 0;
   const GlimpseFn glimpse = [&](const geometry::Pose2& pose) {
@@ -154,10 +161,8 @@ TEST(SelectNewPosTest, GlimpsesReRankInStep2AndTheirCostIsCounted) {
 
 TEST(SelectNewPosTest, GlimpsesAreVisitedAsANearestNeighbourTour) {
   const auto data = Corridor();
-  const RobotContext robot{{5.15, 2.0, std::numbers::pi / 2}, 0.0, 1};
-  SelectOptions options = RerankOptions();
-  options.mode = PerceptionMode::kGlimpse;
-  options.m_best = 8;
+  const RobotContext& robot = kCorridorRobot;
+  const SelectOptions options = GlimpseOptions(8);
   std::vector<geometry::Vec2> visited;
   const GlimpseFn glimpse = [&](const geometry::Pose2& pose) {
     visited.push_back(pose.Translation());
