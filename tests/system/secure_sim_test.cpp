@@ -250,10 +250,16 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
                                                         dds::RobotPartition(2));
   // 3. A writer admitted in robot_2's partition that moves to robot_3's afterwards (a
   //    participant of its own, so that only its Publisher moves).
-  auto mover = std::make_unique<dds::Participant>(
-      SecureOptions(domain, dds::RobotIdentity(2), out / "mover.security.log"));
-  auto moved_writer = std::make_unique<dds::Writer<messages::VisibilityRegion>>(
-      *mover, dds::kRegionTopic, dds::RobotPartition(2));
+  std::unique_ptr<dds::Participant> mover;
+  std::unique_ptr<dds::Writer<messages::VisibilityRegion>> moved_writer;
+  const auto make_mover = [&] {
+    moved_writer.reset();  // before its participant
+    mover = std::make_unique<dds::Participant>(
+        SecureOptions(domain, dds::RobotIdentity(2), out / "mover.security.log"));
+    moved_writer = std::make_unique<dds::Writer<messages::VisibilityRegion>>(
+        *mover, dds::kRegionTopic, dds::RobotPartition(2));
+  };
+  make_mover();
 
   cli::ChildProcess sim("fleetmap sim", SecureSimArgv(out, domain), (out / "sim.log").string());
   ASSERT_TRUE(own_partition.WaitForReaders(1, std::chrono::seconds(60)))
@@ -262,13 +268,8 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
   // region reader (docs/several_hosts.md); the agents then recreate their participant, and so
   // does this test (what it checks is the planner's refusal of a moved writer, not that).
   for (int attempt = 1; attempt < 3 && !moved_writer->WaitForReaders(1, std::chrono::seconds(10));
-       ++attempt) {
-    moved_writer.reset();
-    mover = std::make_unique<dds::Participant>(
-        SecureOptions(domain, dds::RobotIdentity(2), out / "mover.security.log"));
-    moved_writer = std::make_unique<dds::Writer<messages::VisibilityRegion>>(
-        *mover, dds::kRegionTopic, dds::RobotPartition(2));
-  }
+       ++attempt)
+    make_mover();
   dds::Writer<messages::VisibilityRegion>& moved = *moved_writer;
   ASSERT_TRUE(moved.WaitForReaders(1, std::chrono::seconds(10)))
       << "the planner's region reader matched none of three participants' writers";
