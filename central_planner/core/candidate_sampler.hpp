@@ -19,7 +19,12 @@ struct SamplerOptions {
   std::size_t max_draws_per_edge = 48;  // draws per edge before giving up on reaching n
   double band_min_m = 0.3;              // distance of the band from the free edge, inner bound
   double band_max_m = 2.0;              // outer bound
-  double wall_clearance_m = 0.4;        // minimum distance to a full edge
+  // Minimum distance to a full edge. The default is the safe region's own clearance (robot
+  // radius 0.25 m + margin 0.05 m): the simulated laser sees from 2 cm on, so closeness to walls
+  // is left to the utility's f_min step (paper figure 1) rather than refused outright; a larger
+  // value refuses every position in a passage narrower than twice it (0.4 m lost the 0.8 m wide
+  // way along KTH 0510034691's outer wall, docs/benchmark.md problem 4).
+  double wall_clearance_m = 0.3;
   double d_l_search_m = 3.0;            // d_l is exact up to this distance, reported as it beyond
   double sight_tolerance_m = 0.02;      // sight lines end this far before their boundary target
 };

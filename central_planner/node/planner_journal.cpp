@@ -76,6 +76,7 @@ Bytes Payload(const JournalEvent& e) {
       Put<std::uint8_t>(out, e.has_attempt ? 1 : 0);
       Put<double>(out, e.midpoint.x());
       Put<double>(out, e.midpoint.y());
+      Put<double>(out, e.attempt_length_m);
       const Bytes cdr = dds::EncodeCdr(e.assignment);
       out.insert(out.end(), cdr.begin(), cdr.end());
       return out;
@@ -100,7 +101,7 @@ bool DecodeAssignment(Cursor& in, JournalEvent& e) {
   std::uint8_t own = 0, attempt = 0;
   double x = 0.0, y = 0.0;
   if (!in.Get(own) || !in.Get(e.decision_ms) || !in.Get(e.free_edges) || !in.Get(attempt) ||
-      !in.Get(x) || !in.Get(y))
+      !in.Get(x) || !in.Get(y) || !in.Get(e.attempt_length_m))
     return false;
   e.own_region = own != 0;
   e.has_attempt = attempt != 0;
@@ -223,7 +224,8 @@ JournalContents ParseJournal(const std::vector<std::uint8_t>& file, const std::s
   if (file.empty()) return out;
   const std::size_t magic = std::min(file.size(), kMagicBytes);
   if (std::memcmp(file.data(), kJournalMagic, magic) != 0)
-    throw InputError(path, "not a fleetmap planner journal (no FMJRNL01 header)");
+    throw InputError(path, std::string("not a fleetmap planner journal of this version (no ") +
+                               kJournalMagic + " header)");
   if (file.size() < kHeaderBytes) {
     out.problem = "the journal header cut short";  // died while creating it
     return out;

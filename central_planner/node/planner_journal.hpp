@@ -5,12 +5,12 @@
 // status or assignment that follows from them, so whatever a robot was told survives a SIGKILL.
 // On restart the records are read back in order and replayed into a fresh PlannerService.
 //
-// Layout (little-endian): the 8-byte magic "FMJRNL01" and a u64 generation, then records of
+// Layout (little-endian): the 8-byte magic "FMJRNL02" and a u64 generation, then records of
 //   u32 payload length | u8 kind | u32 CRC-32 (zlib) of kind and payload | payload.
 // Payloads: a region as u64 source then its topic's CDR bytes (shared/dds/sample_codec.hpp), a
 // state as its CDR bytes; an
 // assignment as u8 own_region, f64 decision_ms, u64 free_edges, u8 has_attempt, f64 x, f64 y,
-// then its CDR bytes; a lost robot as u32 id; an unobservable edge as f64 x, f64 y; the
+// f64 edge length (the attempt's free edge, < 0 unknown), then its CDR bytes; a lost robot as u32 id; an unobservable edge as f64 x, f64 y; the
 // outcome as u8 outcome (1 OK, 2 NOK), u32 length and the reason's bytes.
 // A record cut short (the process died in the middle of write) or whose checksum or content is
 // wrong ends the readable part: reading reports it, and opening for append truncates the file
@@ -30,7 +30,7 @@
 
 namespace fleetmap::planner {
 
-inline constexpr char kJournalMagic[9] = "FMJRNL01";
+inline constexpr char kJournalMagic[9] = "FMJRNL02";  // 02: an attempt's edge length
 // A record longer than this is taken as corrupt (a region at the validator's limits is far
 // smaller, docs/input_limits.md).
 inline constexpr std::uint32_t kMaxJournalRecordBytes = 16u << 20;

@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 constexpr const char* kFormat = "fleetmap-planner-snapshot";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: attempts carry their edge's length_m
 
 json Point(const geometry::Vec2& p) {
   return {p.x(), p.y()};
@@ -142,8 +142,10 @@ exploration::ExplorationMapState Map(const json& j) {
 
 json UnexploredJson(const exploration::UnexploredEdgesState& s) {
   json attempts = json::array();
-  for (const auto& [midpoint, count] : s.attempts)
-    attempts.push_back({{"midpoint", Point(midpoint)}, {"count", count}});
+  for (const exploration::EdgeAttempts& a : s.attempts)
+    attempts.push_back({{"midpoint", Point(a.edge.midpoint)},
+                        {"length_m", a.edge.length_m},
+                        {"count", a.count}});
   return {{"attempts", attempts},
           {"unobservable", Points(s.unobservable)},
           {"unexplored", EdgesJson(s.unexplored)}};
@@ -151,7 +153,8 @@ json UnexploredJson(const exploration::UnexploredEdgesState& s) {
 exploration::UnexploredEdgesState Unexplored(const json& j) {
   exploration::UnexploredEdgesState s;
   for (const json& a : j.at("attempts"))
-    s.attempts.emplace_back(Point(a.at("midpoint")), a.at("count").get<std::size_t>());
+    s.attempts.push_back({{Point(a.at("midpoint")), a.at("length_m").get<double>()},
+                          a.at("count").get<std::size_t>()});
   s.unobservable = Points(j.at("unobservable"));
   s.unexplored = Edges(j.at("unexplored"));
   return s;

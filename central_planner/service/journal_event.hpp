@@ -20,7 +20,7 @@ namespace fleetmap::planner {
 enum class JournalKind : std::uint8_t {
   kRegion = 1,        // M.add(P_n): region
   kState = 2,         // state that ended the move or returned a lost robot
-  kAssignment = 3,    // assignment, decision fields and the attempt's free-edge midpoint
+  kAssignment = 3,    // assignment, decision fields and the attempt's free-edge mark
   kRobotLost = 4,     // robot_id
   kUnobservable = 5,  // midpoint of an edge that left U_f
   kFinished = 6,      // outcome and reason decided by the exploration (not an interruption)
@@ -37,6 +37,7 @@ struct JournalEvent {
   std::uint64_t free_edges = 0;       // kAssignment: |U_f| at the decision
   bool has_attempt = false;           // kAssignment: the attempt counted at `midpoint`
   geometry::Vec2 midpoint{0.0, 0.0};  // kAssignment, kUnobservable
+  double attempt_length_m = -1.0;     // kAssignment: the attempt's edge length (< 0 unknown)
   std::uint32_t robot_id = 0;         // kRobotLost
   exploration::Outcome outcome = exploration::Outcome::kRunning;  // kFinished
   std::string reason;                                             // kFinished

@@ -38,6 +38,7 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
   const map::UnionMap& m = map_.union_map();
   for (std::size_t round = 0, retries = 0;; ++round) {
     const std::vector<map::FreeEdge>& uf = unexplored_.Update(m.FreeEdges());
+    record.free_edges = uf.size();
     if (uf.empty()) {
       const std::size_t left = m.FreeEdges().size();
       Finish(exploration::Outcome::kOk,
@@ -53,6 +54,7 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       return std::nullopt;
     }
     SelectResult last;
+    bool searched = false;  // SELECT_NEW_POS ran for some robot in this round
     const FleetAssignmentOptions fleet = AssignmentOptions(options_);
     for (const MoverChoice& choice : RankMovers(uf, robots_, last_mover_, m, context, fleet)) {
       const FleetRobot& robot = robots_.at(choice.robot_id);
@@ -64,6 +66,7 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
                                                           context);
       const RobotContext who{{anchor.x(), anchor.y(), robot.pose.theta}, robot.gamma, robot.id};
       last = SelectWithStrategy(o.strategy, scene, who, o.selection, rng_);
+      searched = true;
       if (!last.ok()) continue;
       if (!IsAdmissible(context.safe_region, last.path)) ++safe_region_violations_;
       attempt_ = unexplored_.CountAttempt(last.sampled_edge_id);
@@ -79,9 +82,12 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       record.goal_id = out.goal_id;
       record.own_region = choice.own_region;
       record.selection = "selected";
+      // U_f with this attempt counted, as a replay of the journal rebuilds it.
+      unexplored_.Update(m.FreeEdges());
       return out;
     }
-    if (!o.strict_novalid && (DropUnobservable(uf, round) || retries++ < o.selection_retries))
+    if (!o.strict_novalid && (DropUnobservable(uf, round) || retries++ < o.selection_retries ||
+                              (searched && LeaveOutAll())))
       continue;
     Finish(exploration::Outcome::kNok, std::string(ToString(last.status)) + ": " + last.reason);
     return std::nullopt;
@@ -109,6 +115,21 @@ bool PlannerService::DropUnobservable(const std::vector<map::FreeEdge>& edges,
     dropped = true;
   }
   return dropped;
+}
+
+bool PlannerService::LeaveOutAll() {
+  // SELECT_NEW_POS found nothing in 1 + selection_retries rounds of fresh draws, although
+  // DropUnobservable's separate check found a position for some edge: every edge of U_f
+  // leaves it, as if RDN_SAMPLE had kept no position for it.
+  const std::vector<map::FreeEdge> left = unexplored_.edges();
+  for (const map::FreeEdge& e : left) {
+    unexplored_.MarkUnobservable(e.Midpoint());
+    JournalEvent event;
+    event.kind = JournalKind::kUnobservable;
+    event.midpoint = e.Midpoint();
+    Emit(std::move(event));
+  }
+  return !left.empty();
 }
 
 messages::MapUpdate PlannerService::MapMessage(double stamp) const {

@@ -21,7 +21,7 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 }
 
 exploration::UnexploredEdgesOptions EdgeOptions(const exploration::ExplorationOptions& o) {
-  return {o.max_edge_attempts, o.attempt_radius_m};
+  return {o.max_edge_attempts, o.attempt_radius_m, o.edge_change_m};
 }
 
 }  // namespace
@@ -187,7 +187,6 @@ std::optional<messages::GoalAssignment> PlannerService::Decide() {
   std::optional<messages::GoalAssignment> out = Select(record);
   record.decision_ms = MsSince(start);
   record.regions = regions_integrated_;
-  record.free_edges = unexplored_.edges().size();
   if (out) {
     decisions_.push_back(record);
     JournalEvent event;
@@ -197,7 +196,10 @@ std::optional<messages::GoalAssignment> PlannerService::Decide() {
     event.decision_ms = record.decision_ms;
     event.free_edges = record.free_edges;
     event.has_attempt = attempt_.has_value();
-    if (attempt_) event.midpoint = *attempt_;
+    if (attempt_) {
+      event.midpoint = attempt_->midpoint;
+      event.attempt_length_m = attempt_->length_m;
+    }
     Emit(std::move(event));
   }
   return out;
@@ -244,7 +246,7 @@ void PlannerService::Replay(const JournalEvent& event) {
       if (outcome_ == exploration::Outcome::kRunning) Finish(event.outcome, event.reason);
       break;
     case JournalKind::kAssignment: {
-      if (event.has_attempt) unexplored_.CountAttemptAt(event.midpoint);
+      if (event.has_attempt) unexplored_.CountAttemptAt({event.midpoint, event.attempt_length_m});
       StartMove(event.assignment);
       DecisionRecord record;
       record.robot_id = event.assignment.robot_id;
@@ -334,7 +336,7 @@ void PlannerService::Finish(exploration::Outcome outcome, std::string reason, bo
   report_ = exploration::ReportFreeEdges(map_.union_map(), map_.landmarks(), FleetPoses(),
                                          options_.exploration, rng);
   for (exploration::FreeEdgeReport& r : report_)
-    if (r.verdict == exploration::EdgeVerdict::kNotReached && unexplored_.GivenUp(r.midpoint))
+    if (r.verdict == exploration::EdgeVerdict::kNotReached && unexplored_.GivenUp({r.midpoint, r.length_m}))
       r.verdict = exploration::EdgeVerdict::kGivenUp;
 }
 

@@ -201,6 +201,8 @@ class PlannerService {
   void CompleteMoveIfDone();
   std::optional<messages::GoalAssignment> Select(DecisionRecord& record);
   bool DropUnobservable(const std::vector<map::FreeEdge>& edges, std::size_t round);
+  // After the retries: every edge of U_f leaves it, journaled (false when U_f was empty).
+  bool LeaveOutAll();
   // The poses of the active robots (of every known robot when none is active).
   std::vector<geometry::Pose2> FleetPoses() const;
   // The run ends; journaled unless it was aborted from outside (Abort).
@@ -229,9 +231,8 @@ class PlannerService {
   std::map<std::pair<std::uint32_t, std::uint64_t>, std::uint64_t> sources_;
   std::vector<JournalEvent> journal_;
   bool replaying_ = false;
-  bool resyncing_ = false;
-  std::optional<geometry::Vec2> attempt_;  // midpoint of the last decision's attempt  // after
-                                           // EndReplay, until every robot spoke again or was lost
+  bool resyncing_ = false;  // after EndReplay, until every robot spoke again or was lost
+  std::optional<exploration::EdgeMark> attempt_;  // the free edge of the last decision's attempt
 };
 
 }  // namespace fleetmap::planner

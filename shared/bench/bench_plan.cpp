@@ -37,6 +37,8 @@ void Check(const BenchRequest& r) {
   if (r.strategies.empty()) throw ConfigError("--strategies: at least one strategy");
   if (r.seeds.empty()) throw ConfigError("--seeds: at least one seed");
   if (r.max_steps == 0) throw ConfigError("--max-steps must be >= 1");
+  if (!(r.edge_change_m >= 0.0 && std::isfinite(r.edge_change_m)))
+    throw ConfigError("--edge-change must be >= 0 (metres; 0: off)");
   if (!(r.max_seconds >= 0.0 && std::isfinite(r.max_seconds)))
     throw ConfigError("--max-seconds must be >= 0, got " + Shortest(r.max_seconds));
   if (!(r.odometry_noise_scale >= 0.0 && std::isfinite(r.odometry_noise_scale)))
@@ -136,6 +138,7 @@ std::vector<RunSpec> PlanRuns(const BenchRequest& request) {
                     request.odometry_noise_scale,
                     request.max_steps,
                     request.max_seconds,
+                    request.edge_change_m,
                     ""};
           r.id = r.world_name + "_" + strategy + "_" + std::to_string(seed);
           if (sensors.size() > 1) r.id += "_" + sensor.Label();

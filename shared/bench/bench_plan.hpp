@@ -39,6 +39,7 @@ struct BenchRequest {
   // Wall-clock budget per run in seconds (0: none); a run over it stops after its current
   // step, NOK. A budget of the harness, not part of the paper's loop.
   double max_seconds = 0.0;
+  double edge_change_m = 0.0;  // ExplorationOptions::edge_change_m
 };
 
 // One exploration run of the benchmark.
@@ -56,6 +57,7 @@ struct RunSpec {
   // Wall-clock budget per run in seconds (0: none); a run over it stops after its current
   // step, NOK. A budget of the harness, not part of the paper's loop.
   double max_seconds = 0.0;
+  double edge_change_m = 0.0;  // ExplorationOptions::edge_change_m
   // "<world>_<strategy>_<seed>", plus "_<sensor label>" when the plan has several sensors:
   // the run's folder under DIR/runs/.
   std::string id;

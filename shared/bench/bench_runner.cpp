@@ -87,6 +87,7 @@ exploration::ExplorationOptions OptionsFor(const RunSpec& spec) {
   o.strategy = spec.planner_strategy;
   o.seed = spec.seed;
   o.max_steps = spec.max_steps;
+  o.edge_change_m = spec.edge_change_m;
   o.matching_enabled = spec.matching;
   o.odometry_noise = spec.odometry_noise;
   o.odometry_noise_scale = spec.odometry_noise_scale;

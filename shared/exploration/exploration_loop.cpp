@@ -46,7 +46,8 @@ ExplorationRun::ExplorationRun(world::World world, config::SensorConfig sensors,
       planner_rng_(MakeRng(options_.seed, kPlannerStream)) {
   Validate(options_);
   planner::Validate(options_.selection);
-  unexplored_ = UnexploredEdges({options_.max_edge_attempts, options_.attempt_radius_m});
+  unexplored_ = UnexploredEdges(
+      {options_.max_edge_attempts, options_.attempt_radius_m, options_.edge_change_m});
   wall_index_ = std::make_unique<planner::SegmentIndex>(world_.Segments(), 1.0);
   const geometry::Pose2 start = StartPose(world_, options_);
   reachable_ = world::ReachableFreeSpace(world_, {start}, options_.robot_radius_m);
@@ -105,7 +106,8 @@ bool ExplorationRun::Decide(StepRecord& record, Decision& decision,
     record.selection = selected.ok() ? "selected" : planner::ToString(selected.status);
     if (selected.ok()) return true;
     if (!options_.strict_novalid &&
-        (DropUnobservable() || retries++ < options_.selection_retries))
+        (DropUnobservable() || retries++ < options_.selection_retries ||
+         (decision.planner != nullptr && LeaveOutAll())))
       continue;
     Finish(Outcome::kNok,
            std::string(planner::ToString(selected.status)) + ": " + selected.reason);
@@ -158,6 +160,15 @@ bool ExplorationRun::DropUnobservable() {
   return dropped;
 }
 
+bool ExplorationRun::LeaveOutAll() {
+  // SELECT_NEW_POS found nothing in 1 + selection_retries rounds of fresh draws, although the
+  // separate check above found a position for some edge: every edge of U_f leaves it, as if
+  // RDN_SAMPLE had kept no position for it.
+  const std::vector<map::FreeEdge> left = unexplored_.edges();
+  for (const map::FreeEdge& e : left) unexplored_.MarkUnobservable(e.Midpoint());
+  return !left.empty();
+}
+
 Outcome ExplorationRun::Run(const std::function<void(const StepRecord&)>& progress) {
   while (outcome_ == Outcome::kRunning) {
     Step();
@@ -175,7 +186,7 @@ void ExplorationRun::Finish(Outcome outcome, std::string reason) {
   free_edge_report_ =
       ReportFreeEdges(map_.union_map(), map_.landmarks(), {belief_->estimate()}, options_, rng);
   for (FreeEdgeReport& r : free_edge_report_) {
-    if (r.verdict == EdgeVerdict::kNotReached && unexplored_.GivenUp(r.midpoint))
+    if (r.verdict == EdgeVerdict::kNotReached && unexplored_.GivenUp({r.midpoint, r.length_m}))
       r.verdict = EdgeVerdict::kGivenUp;
   }
 }
@@ -186,6 +197,8 @@ void Validate(const ExplorationOptions& o) {
   if (!(o.margin_m >= 0.0 && std::isfinite(o.margin_m)))
     throw std::invalid_argument("exploration: margin_m must be >= 0");
   if (o.max_steps == 0) throw std::invalid_argument("exploration: max_steps must be >= 1");
+  if (!(o.edge_change_m >= 0.0 && std::isfinite(o.edge_change_m)))
+    throw std::invalid_argument("exploration: edge_change_m must be >= 0");
   if (!(o.odometry_noise_scale >= 0.0 && std::isfinite(o.odometry_noise_scale)))
     throw std::invalid_argument("exploration: odometry_noise_scale must be >= 0");
   if (!(o.speed_m_per_s > 0.0 && std::isfinite(o.speed_m_per_s)))

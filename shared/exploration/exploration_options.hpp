@@ -36,8 +36,14 @@ struct ExplorationOptions {
   // it (a position chosen for it, within attempt_radius_m of its midpoint) and it is still
   // free: the sensor cannot resolve it from C_r- (a sliver in a wall corner, a wall end seen
   // edge-on). The paper's loop would otherwise never return. 0 disables.
+  // edge_change_m > 0: a visit counts only toward the edge as it was; once its length changed
+  // by more than this, the visit extended or cut it, and the new edge gets visits of its own.
+  // 0 (default): every visit near the midpoint counts. 0.5 made every KTH floor end OK with
+  // exact localisation, but with scan matching on the free edges' lengths jitter, edges are
+  // revisited, and more runs lose their position (docs/benchmark.md, problem 4).
   std::size_t max_edge_attempts = 2;
   double attempt_radius_m = 0.5;
+  double edge_change_m = 0.0;
   // The paper returns NOK as soon as SELECT_NEW_POS finds no valid position (NOVALID). On real
   // maps the last free edges are often artefacts no position can observe (a free chain lying
   // along a wall seen at a grazing angle), or border space seen through a gap that no
@@ -47,8 +53,11 @@ struct ExplorationOptions {
   // unreachable. true: the paper's rule as written.
   bool strict_novalid = false;
   // When nothing could leave U_f, SELECT_NEW_POS is repeated this many times with fresh random
-  // draws before NOVALID -> NOK (with strict_novalid false): a few valid positions that all
-  // lie in pockets of C_r- cut off from every robot say little about the free edge itself.
+  // draws (with strict_novalid false): a few valid positions that all lie in pockets of C_r-
+  // cut off from every robot say little about the free edge itself. When the last retry finds
+  // nothing either, every edge left in U_f leaves it as unobservable, and the run ends OK with
+  // them in the report (still NOK when SELECT_NEW_POS never ran: C_r- empty, or no robot
+  // could reach it).
   std::size_t selection_retries = 2;
   planner::StrategyOptions selection;       // sensor model is filled from the laser
   planner::UncertaintyOptions uncertainty;  // Gamma of equation 1

@@ -179,6 +179,10 @@ void AddBenchVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--odometry-noise-scale", r.odometry_noise_scale,
                   "multiplies the sensor files' odometry variances")
       ->capture_default_str();
+  cmd->add_option("--edge-change", r.edge_change_m,
+                  "a visit counts toward giving up a free edge only while its length stays "
+                  "within this (metres; 0: every visit counts)")
+      ->capture_default_str();
   cmd->add_option("--max-steps", r.max_steps, "EXPLORATION iterations per run before NOK")
       ->capture_default_str();
   cmd->add_option("--max-seconds", r.max_seconds,

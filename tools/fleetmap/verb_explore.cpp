@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -37,6 +38,7 @@ struct ExploreArgs {
   std::string strategy = "paper";
   std::string config_path;
   std::size_t max_steps = 400;
+  double edge_change_m = 0.0;
   bool no_matching = false;
   bool no_odometry_noise = false;
   double odometry_noise_scale = 1.0;
@@ -83,6 +85,9 @@ int RunExplore(const ExploreArgs& args) {
   options.seed = args.seed;
   if (args.max_steps == 0) throw ConfigError("--max-steps must be >= 1");
   options.max_steps = args.max_steps;
+  if (!(args.edge_change_m >= 0.0 && std::isfinite(args.edge_change_m)))
+    throw ConfigError("--edge-change must be >= 0 (metres; 0: off)");
+  options.edge_change_m = args.edge_change_m;
   options.matching_enabled = !args.no_matching;
   options.odometry_noise = !args.no_odometry_noise;
   options.odometry_noise_scale = args.odometry_noise_scale;
@@ -138,6 +143,10 @@ void AddExploreVerb(CLI::App& app, VerbRunner& run) {
                   "paper (glimpse), paper-predicted, nearest-frontier or gain-distance")
       ->capture_default_str();
   cmd->add_option("--config", args->config_path, "sensor configuration YAML");
+  cmd->add_option("--edge-change", args->edge_change_m,
+                  "a visit counts toward giving up a free edge only while its length stays "
+                  "within this (metres; 0: every visit counts)")
+      ->capture_default_str();
   cmd->add_option("--max-steps", args->max_steps, "EXPLORATION iterations before NOK")
       ->capture_default_str();
   cmd->add_flag("--no-matching", args->no_matching, "turn scan matching off");

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -98,6 +99,9 @@ TEST(BenchPlan, BadRequestsNameTheFlag) {
   r = TwoRooms();
   r.max_seconds = -1.0;
   EXPECT_NE(message(r).find("--max-seconds"), std::string::npos);
+  r = TwoRooms();
+  r.edge_change_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(r).find("--edge-change"), std::string::npos);
   r = TwoRooms();
   r.worlds.push_back(r.worlds.front());
   EXPECT_NE(message(r).find("two worlds named"), std::string::npos);

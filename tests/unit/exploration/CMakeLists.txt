@@ -1,7 +1,7 @@
 # The exploration loop (issue 3, section 4) and its metrics: small unit tests, whole runs on
 # config/worlds (two rooms, a KTH floor) and the `fleetmap explore` command's exit codes.
 fleetmap_add_test(exploration_metrics_test
-  SOURCES metrics_test.cpp exploration_map_test.cpp
+  SOURCES metrics_test.cpp exploration_map_test.cpp unexplored_edges_test.cpp
   LINKS fleetmap::exploration LABEL unit)
 fleetmap_add_test(exploration_localisation_test
   SOURCES localisation_run_test.cpp

@@ -61,6 +61,8 @@ TEST(ExploreCli, BadInputGivesExitTwo) {
                     "/bad_worlds/bad_syntax.yaml --out " + kOut + "_bad"), 2);
   EXPECT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
                     "_bad --strategy sideways"), 2);
+  EXPECT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
+                    "_bad --edge-change -1"), 2);
   EXPECT_EQ(Explore("--out " + kOut + "_bad"), 2);  // --world missing
 }
 

@@ -65,6 +65,7 @@ std::vector<JournalEvent> OneOfEachKind() {
   out[2].free_edges = 9;
   out[2].has_attempt = true;
   out[2].midpoint = {2.5, 1.5};
+  out[2].attempt_length_m = 4.25;
   out[3].kind = JournalKind::kRobotLost;
   out[3].robot_id = 3;
   out[4].kind = JournalKind::kUnobservable;
@@ -97,6 +98,7 @@ TEST(PlannerJournal, EveryKindOfRecordSurvivesTheFile) {
   EXPECT_EQ(read.events[2].free_edges, 9u);
   EXPECT_TRUE(read.events[2].has_attempt);
   EXPECT_EQ(read.events[2].midpoint, events[2].midpoint);
+  EXPECT_DOUBLE_EQ(read.events[2].attempt_length_m, 4.25);
   EXPECT_EQ(read.events[3].robot_id, 3u);
   EXPECT_EQ(read.events[4].midpoint, events[4].midpoint);
   EXPECT_EQ(read.events[5].outcome, exploration::Outcome::kNok);

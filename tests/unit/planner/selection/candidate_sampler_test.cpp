@@ -43,6 +43,8 @@ TEST(CandidateSamplerTest, SameSeedSameCandidates) {
 TEST(CandidateSamplerTest, CandidatesAreSafeAwayFromWallsAndSeeTheirEdge) {
   const auto data = Corridor();
   SamplerOptions options;
+  // More than the safe region's own clearance (the default), so that it refuses positions.
+  options.wall_clearance_m = 0.5;
   SensorModel sensor;
   sensor.max_range_m = 3.0;
   Rng rng = MakeRng(1);
