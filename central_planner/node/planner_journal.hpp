@@ -8,10 +8,10 @@
 // Layout (little-endian): the 8-byte magic "FMJRNL02" and a u64 generation, then records of
 //   u32 payload length | u8 kind | u32 CRC-32 (zlib) of kind and payload | payload.
 // Payloads: a region as u64 source then its topic's CDR bytes (shared/dds/sample_codec.hpp), a
-// state as its CDR bytes; an
-// assignment as u8 own_region, f64 decision_ms, u64 free_edges, u8 has_attempt, f64 x, f64 y,
-// f64 edge length (the attempt's free edge, < 0 unknown), then its CDR bytes; a lost robot as u32 id; an unobservable edge as f64 x, f64 y; the
-// outcome as u8 outcome (1 OK, 2 NOK), u32 length and the reason's bytes.
+// state as its CDR bytes; an assignment as u8 own_region, f64 decision_ms, u64 free_edges,
+// u8 has_attempt, f64 x, f64 y, f64 edge length (the attempt's free edge, < 0 unknown), then
+// its CDR bytes; a lost robot as u32 id; an unobservable edge as f64 x, f64 y; the outcome as
+// u8 outcome (1 OK, 2 NOK), u32 length and the reason's bytes.
 // A record cut short (the process died in the middle of write) or whose checksum or content is
 // wrong ends the readable part: reading reports it, and opening for append truncates the file
 // there, so the journal never holds a record after a bad one.

@@ -336,7 +336,8 @@ void PlannerService::Finish(exploration::Outcome outcome, std::string reason, bo
   report_ = exploration::ReportFreeEdges(map_.union_map(), map_.landmarks(), FleetPoses(),
                                          options_.exploration, rng);
   for (exploration::FreeEdgeReport& r : report_)
-    if (r.verdict == exploration::EdgeVerdict::kNotReached && unexplored_.GivenUp({r.midpoint, r.length_m}))
+    if (r.verdict == exploration::EdgeVerdict::kNotReached &&
+        unexplored_.GivenUp({r.midpoint, r.length_m}))
       r.verdict = exploration::EdgeVerdict::kGivenUp;
 }
 

@@ -4,10 +4,10 @@
 // edge is given up after robots were sent max_edge_attempts times to look at it (a position
 // chosen for it, within attempt_radius_m of its midpoint) and it is still free, or when
 // RDN_SAMPLE keeps no position for it (unobservable: a sliver in a wall corner, a wall end
-// seen edge-on). Without this the paper's loop would never return on real maps. A visit counts
-// only toward the edge as it was then (with edge_change_m > 0): when the edge's length has
-// changed by more than edge_change_m since, the visit extended or cut it (a corridor or a yard seen farther each
-// time), and the changed edge gets max_edge_attempts visits of its own.
+// seen edge-on). Without this the paper's loop would never return on real maps. With
+// edge_change_m > 0 a visit counts only toward the edge as it was then: when the edge's length
+// has changed by more than edge_change_m since, the visit extended or cut it (a corridor or a
+// yard seen farther each time), and the changed edge gets max_edge_attempts visits of its own.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
