@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,9 +57,9 @@ void AddPerception(const SelectionScene& scene, const SceneIndex& index, const R
                    std::vector<ScoredCandidate>& best, double& glimpse_distance) {
   std::vector<BoundaryFeature> features;
   std::vector<std::size_t> order(best.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (options.mode == PerceptionMode::kPredicted) {
     features = BoundaryFeatures(scene.labelled, options.prediction);
+    std::iota(order.begin(), order.end(), std::size_t{0});  // predictions: any order
   } else {
     order = TourOrder(best, robot.pose.Translation());
   }

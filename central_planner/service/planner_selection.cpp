@@ -82,8 +82,6 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       record.goal_id = out.goal_id;
       record.own_region = choice.own_region;
       record.selection = "selected";
-      // U_f with this attempt counted, as a replay of the journal rebuilds it.
-      unexplored_.Update(m.FreeEdges());
       return out;
     }
     if (!o.strict_novalid && (DropUnobservable(uf, round) || retries++ < o.selection_retries ||
@@ -121,12 +119,11 @@ bool PlannerService::LeaveOutAll() {
   // SELECT_NEW_POS found nothing in 1 + selection_retries rounds of fresh draws, although
   // DropUnobservable's separate check found a position for some edge: every edge of U_f
   // leaves it, as if RDN_SAMPLE had kept no position for it.
-  const std::vector<map::FreeEdge> left = unexplored_.edges();
-  for (const map::FreeEdge& e : left) {
-    unexplored_.MarkUnobservable(e.Midpoint());
+  const std::vector<geometry::Vec2> left = unexplored_.LeaveOutAll();
+  for (const geometry::Vec2& midpoint : left) {
     JournalEvent event;
     event.kind = JournalKind::kUnobservable;
-    event.midpoint = e.Midpoint();
+    event.midpoint = midpoint;
     Emit(std::move(event));
   }
   return !left.empty();

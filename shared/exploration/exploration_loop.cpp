@@ -107,7 +107,9 @@ bool ExplorationRun::Decide(StepRecord& record, Decision& decision,
     if (selected.ok()) return true;
     if (!options_.strict_novalid &&
         (DropUnobservable() || retries++ < options_.selection_retries ||
-         (decision.planner != nullptr && LeaveOutAll())))
+         // SELECT_NEW_POS found nothing in every retry, although the separate check kept
+         // some edges: they all leave U_f, as if RDN_SAMPLE had kept no position for them.
+         (decision.planner != nullptr && !unexplored_.LeaveOutAll().empty())))
       continue;
     Finish(Outcome::kNok,
            std::string(planner::ToString(selected.status)) + ": " + selected.reason);
@@ -158,15 +160,6 @@ bool ExplorationRun::DropUnobservable() {
     dropped = true;
   }
   return dropped;
-}
-
-bool ExplorationRun::LeaveOutAll() {
-  // SELECT_NEW_POS found nothing in 1 + selection_retries rounds of fresh draws, although the
-  // separate check above found a position for some edge: every edge of U_f leaves it, as if
-  // RDN_SAMPLE had kept no position for it.
-  const std::vector<map::FreeEdge> left = unexplored_.edges();
-  for (const map::FreeEdge& e : left) unexplored_.MarkUnobservable(e.Midpoint());
-  return !left.empty();
 }
 
 Outcome ExplorationRun::Run(const std::function<void(const StepRecord&)>& progress) {

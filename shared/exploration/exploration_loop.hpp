@@ -109,8 +109,6 @@ class ExplorationRun {
   // Leaves the edges of U_f for which RDN_SAMPLE keeps no position out of later U_f; true
   // when it left out any.
   bool DropUnobservable();
-  // After the retries: every edge of U_f leaves it (returns false when U_f was empty).
-  bool LeaveOutAll();
   double CurrentCoverage() const;
 
   world::World world_;

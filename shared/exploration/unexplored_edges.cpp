@@ -1,5 +1,6 @@
 #include "shared/exploration/unexplored_edges.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fleetmap::exploration {
@@ -8,10 +9,14 @@ UnexploredEdges::UnexploredEdges(UnexploredEdgesOptions options) : options_(opti
 
 const std::vector<map::FreeEdge>& UnexploredEdges::Update(
     const std::vector<map::FreeEdge>& free_edges) {
-  unexplored_.clear();
-  for (const map::FreeEdge& e : free_edges)
-    if (!GivenUp({e.Midpoint(), e.length_m})) unexplored_.push_back(e);
+  unexplored_ = free_edges;
+  DropGivenUp();
   return unexplored_;
+}
+
+void UnexploredEdges::DropGivenUp() {
+  std::erase_if(unexplored_,
+                [this](const map::FreeEdge& e) { return GivenUp({e.Midpoint(), e.length_m}); });
 }
 
 bool UnexploredEdges::Same(const EdgeMark& a, const EdgeMark& b) const {
@@ -30,27 +35,35 @@ bool UnexploredEdges::GivenUp(const EdgeMark& edge) const {
 }
 
 std::optional<EdgeMark> UnexploredEdges::CountAttempt(std::uint64_t edge_id) {
-  for (const map::FreeEdge& e : unexplored_) {
-    if (e.id != edge_id) continue;
-    const EdgeMark mark{e.Midpoint(), e.length_m};
-    CountAttemptAt(mark);
-    return mark;
-  }
-  return std::nullopt;
+  const auto e = std::find_if(unexplored_.begin(), unexplored_.end(),
+                              [edge_id](const map::FreeEdge& f) { return f.id == edge_id; });
+  if (e == unexplored_.end()) return std::nullopt;
+  const EdgeMark mark{e->Midpoint(), e->length_m};
+  CountAttemptAt(mark);  // may drop the edge from U_f: `e` is not used after this
+  return mark;
 }
 
 void UnexploredEdges::CountAttemptAt(const EdgeMark& edge) {
-  for (EdgeAttempts& a : attempts_) {
-    if (Same(a.edge, edge)) {
-      ++a.count;
-      return;
-    }
-  }
-  attempts_.push_back({edge, 1});
+  const auto a = std::find_if(attempts_.begin(), attempts_.end(),
+                              [&](const EdgeAttempts& r) { return Same(r.edge, edge); });
+  if (a != attempts_.end())
+    ++a->count;
+  else
+    attempts_.push_back({edge, 1});
+  DropGivenUp();
 }
 
 void UnexploredEdges::MarkUnobservable(const geometry::Vec2& midpoint) {
   unobservable_.push_back(midpoint);
+  DropGivenUp();
+}
+
+std::vector<geometry::Vec2> UnexploredEdges::LeaveOutAll() {
+  std::vector<geometry::Vec2> midpoints;
+  for (const map::FreeEdge& e : unexplored_) midpoints.push_back(e.Midpoint());
+  unobservable_.insert(unobservable_.end(), midpoints.begin(), midpoints.end());
+  unexplored_.clear();
+  return midpoints;
 }
 
 UnexploredEdgesState UnexploredEdges::State() const {

@@ -47,7 +47,8 @@ class UnexploredEdges {
  public:
   explicit UnexploredEdges(UnexploredEdgesOptions options = {});
 
-  // U_f: `free_edges` minus the edges given up; kept until the next Update.
+  // U_f: `free_edges` minus the edges given up; kept until the next Update, and kept in step
+  // with every attempt or unobservable edge counted meanwhile (as a replay rebuilds it).
   const std::vector<map::FreeEdge>& Update(const std::vector<map::FreeEdge>& free_edges);
   const std::vector<map::FreeEdge>& edges() const { return unexplored_; }
 
@@ -58,6 +59,9 @@ class UnexploredEdges {
   void CountAttemptAt(const EdgeMark& edge);
   // RDN_SAMPLE kept no position for the edge with this midpoint: leave it out from now on.
   void MarkUnobservable(const geometry::Vec2& midpoint);
+  // Every edge of U_f is left out as unobservable (SELECT_NEW_POS found nothing for any of
+  // them in all its retries); returns their midpoints, for the journal.
+  std::vector<geometry::Vec2> LeaveOutAll();
   // True when this edge was given up (visits or unobservable).
   bool GivenUp(const EdgeMark& edge) const;
 
@@ -66,6 +70,7 @@ class UnexploredEdges {
 
  private:
   bool Same(const EdgeMark& a, const EdgeMark& b) const;
+  void DropGivenUp();  // U_f minus what the bookkeeping gives up now
 
   UnexploredEdgesOptions options_;
   std::vector<EdgeAttempts> attempts_;

@@ -23,6 +23,7 @@ TEST(UnexploredEdges, AnUnchangedEdgeIsGivenUpAfterMaxAttempts) {
   ASSERT_TRUE(u.CountAttempt(1).has_value());
   EXPECT_EQ(u.Update({Edge(1, 4.0)}).size(), 1u);  // one visit: still in U_f
   u.CountAttempt(1);
+  EXPECT_TRUE(u.edges().empty());  // U_f follows the count at once, as a journal replay has it
   EXPECT_TRUE(u.Update({Edge(1, 4.2)}).empty());   // two visits, 0.2 m change: given up
   EXPECT_TRUE(u.GivenUp({{2.0, 0.0}, 4.0}));
 }
@@ -58,6 +59,18 @@ TEST(UnexploredEdges, AnUnknownLengthMatchesEveryLengthAndOtherPlacesDoNotCount)
   any.CountAttemptAt({{2.0, 0.0}, 4.0});
   any.CountAttemptAt({{2.0, 0.0}, 7.0});
   EXPECT_TRUE(any.GivenUp({{2.0, 0.0}, 9.0}));
+}
+
+TEST(UnexploredEdges, LeaveOutAllEmptiesUfAndKeepsItsEdgesOut) {
+  UnexploredEdges u({2, 0.5, 0.5});
+  u.Update({Edge(1, 4.0), Edge(2, 3.0, 5.0)});
+  const std::vector<geometry::Vec2> left = u.LeaveOutAll();
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_DOUBLE_EQ(left[1].y(), 5.0);
+  EXPECT_TRUE(u.edges().empty());
+  EXPECT_TRUE(u.Update({Edge(1, 4.0), Edge(2, 3.0, 5.0), Edge(3, 2.0, 9.0)}).size() == 1u);
+  EXPECT_TRUE(u.LeaveOutAll().size() == 1u);
+  EXPECT_TRUE(u.LeaveOutAll().empty());
 }
 
 TEST(UnexploredEdges, StateRoundTripKeepsLengthsAndCounts) {
