@@ -9,31 +9,42 @@ set -u
 publisher=${1:?publisher} fleetmap=${2:?fleetmap} out=${3:?out dir}
 mkdir -p "$out"
 pcap="$out/rtps_lo.pcapng" log="$out/tshark.log"
-domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
-base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
 profile=fleetmap_loopback_udp_only
 
-tshark -i lo -f "udp portrange $base-$((base + 249))" -w "$pcap" -a duration:30 >"$log" 2>&1 &
-tshark_pid=$!
-for _ in $(seq 1 100); do
-  grep -q "Capturing on" "$log" && break
-  kill -0 "$tshark_pid" 2>/dev/null || break
-  sleep 0.1
-done
-if ! grep -q "Capturing on" "$log"; then
-  echo "tshark cannot capture on lo here: skipped"; cat "$log"
-  kill "$tshark_pid" 2>/dev/null; exit 77
-fi
+# One capture of one publisher/echo exchange on a fresh domain; returns 2 when tshark ended before
+# it was stopped (seen once on CI: 0 packets, no log kept), so the caller can try once more.
+capture_exchange() {
+  domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
+  local base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
+  tshark -i lo -f "udp portrange $base-$((base + 249))" -w "$pcap" -a duration:30 >"$log" 2>&1 &
+  local tshark_pid=$!
+  for _ in $(seq 1 100); do
+    grep -q "Capturing on" "$log" && break
+    kill -0 "$tshark_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if ! grep -q "Capturing on" "$log"; then
+    echo "tshark cannot capture on lo here: skipped"; cat "$log"
+    kill "$tshark_pid" 2>/dev/null; exit 77
+  fi
+  "$publisher" --domain "$domain" --regions 2 --participant-profile "$profile" --wait-for region \
+    --timeout 20 --linger 0.3 &
+  local publisher_pid=$!
+  "$fleetmap" --log-level warn echo region --domain "$domain" --count 2 --timeout 20 \
+    --participant-profile "$profile" >"$out/echo.jsonl"
+  echo_status=$?
+  wait "$publisher_pid"; publisher_status=$?
+  sleep 0.5
+  if ! kill -INT "$tshark_pid" 2>/dev/null; then
+    wait "$tshark_pid"
+    echo "tshark ended on its own before the exchange was over (exit $?); its log:"; cat "$log"
+    return 2
+  fi
+  wait "$tshark_pid"
+}
 
-"$publisher" --domain "$domain" --regions 2 --participant-profile "$profile" --wait-for region \
-  --timeout 20 --linger 0.3 &
-publisher_pid=$!
-"$fleetmap" --log-level warn echo region --domain "$domain" --count 2 --timeout 20 \
-  --participant-profile "$profile" >"$out/echo.jsonl"
-echo_status=$?
-wait "$publisher_pid"; publisher_status=$?
-sleep 0.5
-kill -INT "$tshark_pid"; wait "$tshark_pid"
+capture_exchange || { echo "capturing once more"; capture_exchange; } || {
+  echo "FAIL: tshark ended on its own twice"; exit 1; }
 
 status=0
 fail() { echo "FAIL: $*"; status=1; }
