@@ -72,6 +72,7 @@ json MetricsToJson(const RunMetrics& m) {
           {"safe_region_violations", m.safe_region_violations},
           {"wall_crossings", m.wall_crossings},
           {"glimpses", m.glimpses},
+          {"turn_arounds", m.turn_arounds},
           {"glimpse_distance_m", m.glimpse_distance_m},
           {"scan_matches",
            {{"attempted", m.matches_attempted},

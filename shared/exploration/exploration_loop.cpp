@@ -1,6 +1,7 @@
 #include "shared/exploration/exploration_loop.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "central_planner/core/path_planner.hpp"
@@ -105,6 +106,7 @@ bool ExplorationRun::Decide(StepRecord& record, Decision& decision,
     record.decision_ms += decision_ms_.back();
     record.selection = selected.ok() ? "selected" : planner::ToString(selected.status);
     if (selected.ok()) return true;
+    if (TurnAroundWhenStuck(decision)) continue;
     if (!options_.strict_novalid &&
         (DropUnobservable() || retries++ < options_.selection_retries ||
          // SELECT_NEW_POS found nothing in every retry, although the separate check kept
@@ -146,6 +148,21 @@ Outcome ExplorationRun::Step() {
     Finish(Outcome::kNok, "max_steps reached (" + std::to_string(options_.max_steps) + ")");
   }
   return outcome_;
+}
+
+bool ExplorationRun::TurnAroundWhenStuck(const Decision& decision) {
+  const geometry::Pose2 here = belief_->estimate();
+  if (options_.strict_novalid || decision.has_anchor ||
+      geometry::Contains(decision.safe_region, here.Translation()))
+    return false;
+  for (const geometry::Vec2& p : turned_around_at_)
+    if ((p - here.Translation()).norm() <= options_.attempt_radius_m) return false;
+  turned_around_at_.push_back(here.Translation());
+  Turn(geometry::NormalizeAngle(here.theta + std::numbers::pi));
+  const Sensed sensed = Sense(false);
+  if (map_.Add(sensed.region) > 0) belief_->OnLandmarkRecognised();
+  belief_->SetMapModel(map_.union_map().FullEdges());
+  return true;
 }
 
 bool ExplorationRun::DropUnobservable() {

@@ -83,6 +83,7 @@ class ExplorationRun {
   double rotation_rad() const { return rotation_rad_; }
   double glimpse_distance_m() const { return glimpse_distance_m_; }
   std::size_t glimpses() const { return glimpses_; }
+  std::size_t turn_arounds() const { return turned_around_at_.size(); }
 
  private:
   struct Sensed {
@@ -109,6 +110,12 @@ class ExplorationRun {
   // Leaves the edges of U_f for which RDN_SAMPLE keeps no position out of later U_f; true
   // when it left out any.
   bool DropUnobservable();
+  // Recovery after a failed SELECT_NEW_POS (as navigation2's spin behaviour): a robot that
+  // stands outside C_r- with no safe point a hop away (e.g. 0.3 m from a wall's end, facing
+  // it: KTH 50057024, seed 2, ended "OK" at 0.49 % after one scan, every free edge
+  // unreachable) turns by pi where it stands and perceives again, once per position (within
+  // attempt_radius_m). True when it did; the caller selects again.
+  bool TurnAroundWhenStuck(const Decision& decision);
   double CurrentCoverage() const;
 
   world::World world_;
@@ -142,6 +149,7 @@ class ExplorationRun {
   std::size_t glimpses_ = 0;
   std::size_t glimpses_in_decision_ = 0;
   double glimpse_seconds_ = 0.0;  // wall time inside glimpse callbacks (not decision time)
+  std::vector<geometry::Vec2> turned_around_at_;  // TurnAroundWhenStuck's positions
 };
 
 }  // namespace fleetmap::exploration

@@ -94,6 +94,7 @@ RunMetrics ComputeMetrics(const ExplorationRun& run) {
   m.safe_region_violations = run.safety().safe_region_violations;
   m.wall_crossings = run.safety().wall_crossings;
   m.glimpses = run.glimpses();
+  m.turn_arounds = run.turn_arounds();
   m.glimpse_distance_m = run.glimpse_distance_m();
   m.matches_accepted = run.belief().matches_accepted();
   m.matches_attempted = run.belief().matches_attempted();

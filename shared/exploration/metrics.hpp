@@ -74,6 +74,7 @@ struct RunMetrics {
   std::size_t safe_region_violations = 0;
   std::size_t wall_crossings = 0;
   std::size_t glimpses = 0;
+  std::size_t turn_arounds = 0;  // ExplorationRun::TurnAroundWhenStuck
   double glimpse_distance_m = 0.0;
   std::size_t matches_accepted = 0;
   std::size_t matches_attempted = 0;

@@ -150,5 +150,29 @@ TEST(ExplorationRun, KthFloorEndsOk) {
   EXPECT_GT(m.distance_to_90_m, 0.0);
 }
 
+// KTH 50057024, seed 2: the start lies 0.3 m from a wall's end and the robot faces it. Its first
+// region's C_r- does not reach it, so every free edge is unreachable; without the turn-around
+// (TurnAroundWhenStuck) the run ended "OK" at 0.49 % after one scan.
+TEST(ExplorationRun, ARobotStuckAtItsStartTurnsAroundAndGoesOn) {
+  ExplorationOptions o = Options(planner::Strategy::kPaperPredicted, 2);
+  o.odometry_noise = false;
+  o.matching_enabled = false;
+  o.max_steps = 5;
+  ExplorationRun run(World("kth/50057024.world"), Sensors(), o);
+  run.Run();
+  const RunMetrics m = ComputeMetrics(run);
+  Print("kth/50057024 seed 2, 5 steps", m);
+  EXPECT_EQ(m.turn_arounds, 1u);
+  EXPECT_EQ(m.steps, 5u);
+  EXPECT_GT(m.coverage, 0.01);  // 0.49 % when it stayed
+  ExpectSafe(run);
+  // The turn-around is a recovery, not a rule: strict_novalid (the paper's NOK at the first
+  // NOVALID) keeps the robot where it stands.
+  o.strict_novalid = true;
+  ExplorationRun strict(World("kth/50057024.world"), Sensors(), o);
+  EXPECT_EQ(strict.Run(), Outcome::kNok);
+  EXPECT_EQ(ComputeMetrics(strict).turn_arounds, 0u);
+}
+
 }  // namespace
 }  // namespace fleetmap::exploration
