@@ -5,6 +5,7 @@
 // repeated (unless strict_novalid), or repeated with fresh draws up to selection_retries times,
 // else NOVALID -> NOK. Also the map and status messages.
 #include <cmath>
+#include <numbers>
 
 #include "central_planner/core/strategies.hpp"
 #include "central_planner/service/fleet_assignment.hpp"
@@ -49,13 +50,14 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
     }
     exploration::DecisionContext context;
     exploration::BuildDecisionContext(m, {o.robot_radius_m, o.margin_m}, context);
+    const FleetAssignmentOptions fleet = AssignmentOptions(options_);
     if (context.planner == nullptr) {
+      if (auto turn = TurnAroundGoal(context, fleet.max_escape_m, record)) return turn;
       Finish(exploration::Outcome::kNok, "the safe region C_r- of the map is empty");
       return std::nullopt;
     }
     SelectResult last;
     bool searched = false;  // SELECT_NEW_POS ran for some robot in this round
-    const FleetAssignmentOptions fleet = AssignmentOptions(options_);
     for (const MoverChoice& choice : RankMovers(uf, robots_, last_mover_, m, context, fleet)) {
       const FleetRobot& robot = robots_.at(choice.robot_id);
       geometry::Vec2 anchor;
@@ -84,12 +86,44 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       record.selection = "selected";
       return out;
     }
+    if (auto turn = TurnAroundGoal(context, fleet.max_escape_m, record)) return turn;
     if (!o.strict_novalid && (DropUnobservable(uf, round) || retries++ < o.selection_retries ||
                               (searched && LeaveOutAll())))
       continue;
     Finish(exploration::Outcome::kNok, std::string(ToString(last.status)) + ": " + last.reason);
     return std::nullopt;
   }
+}
+
+std::optional<messages::GoalAssignment> PlannerService::TurnAroundGoal(
+    const exploration::DecisionContext& context, double max_escape_m, DecisionRecord& record) {
+  if (options_.exploration.strict_novalid) return std::nullopt;
+  const double radius = options_.exploration.attempt_radius_m;
+  for (const auto& [id, robot] : robots_) {
+    if (robot.lost || !robot.has_state) continue;
+    const geometry::Vec2 here = robot.pose.Translation();
+    geometry::Vec2 anchor;
+    if (geometry::Contains(context.safe_region, here) ||
+        exploration::FindAnchor(context.safe_region, map_.union_map().Explored(), here,
+                                max_escape_m, anchor))
+      continue;
+    bool turned_here = false;
+    for (const geometry::Vec2& p : turned_around_at_)
+      turned_here = turned_here || (p - here).norm() <= radius;
+    if (turned_here) continue;
+    messages::GoalAssignment out;
+    out.robot_id = id;
+    out.goal_id = next_goal_id_++;
+    out.goal = {here.x(), here.y(), geometry::NormalizeAngle(robot.pose.theta + std::numbers::pi)};
+    out.path = {here};
+    out.kind = messages::GoalKind::kExplore;
+    StartMove(out);
+    record.robot_id = id;
+    record.goal_id = out.goal_id;
+    record.selection = "turn around";
+    return out;
+  }
+  return std::nullopt;
 }
 
 bool PlannerService::DropUnobservable(const std::vector<map::FreeEdge>& edges,

@@ -208,6 +208,9 @@ std::optional<messages::GoalAssignment> PlannerService::Decide() {
 void PlannerService::StartMove(const messages::GoalAssignment& goal) {
   const FleetRobot& robot = Robot(goal.robot_id);
   move_ = Move{robot.id, goal.goal_id, robot.last_sequence, goal.path, false, false, goal};
+  // A turn-around goal (TurnAroundGoal), live or replayed from the journal.
+  if (goal.path.size() == 1 && goal.path.front() == goal.goal.Translation())
+    turned_around_at_.push_back(goal.goal.Translation());
   last_mover_ = robot.id;
   next_goal_id_ = std::max(next_goal_id_, goal.goal_id + 1);
 }

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "central_planner/service/journal_event.hpp"
+#include "shared/exploration/decision_context.hpp"
 #include "shared/common/rng.hpp"
 #include "shared/exploration/exploration_map.hpp"
 #include "shared/exploration/exploration_options.hpp"
@@ -201,6 +202,14 @@ class PlannerService {
   void CompleteMoveIfDone();
   std::optional<messages::GoalAssignment> Select(DecisionRecord& record);
   bool DropUnobservable(const std::vector<map::FreeEdge>& edges, std::size_t round);
+  // Recovery after a NOVALID (as navigation2's spin behaviour; ExplorationRun's
+  // TurnAroundWhenStuck): the first robot that stands outside C_r- with no safe point a hop
+  // away, and has not turned at this position (within attempt_radius_m), is sent a goal at
+  // its own position turned by pi, to perceive what lies behind it. No free edge is attempted.
+  // The positions come back with a journal replay (StartMove), not with a snapshot: a planner
+  // restored from one may send a robot one more turn-around.
+  std::optional<messages::GoalAssignment> TurnAroundGoal(
+      const exploration::DecisionContext& context, double max_escape_m, DecisionRecord& record);
   // After the retries: every edge of U_f leaves it, journaled (false when U_f was empty).
   bool LeaveOutAll();
   // The poses of the active robots (of every known robot when none is active).
@@ -233,6 +242,7 @@ class PlannerService {
   bool replaying_ = false;
   bool resyncing_ = false;  // after EndReplay, until every robot spoke again or was lost
   std::optional<exploration::EdgeMark> attempt_;  // the free edge of the last decision's attempt
+  std::vector<geometry::Vec2> turned_around_at_;  // positions of the turn-around goals
 };
 
 }  // namespace fleetmap::planner

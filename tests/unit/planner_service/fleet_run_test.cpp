@@ -4,14 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 
 #include "central_planner/service/fleet_assignment.hpp"
 #include "central_planner/service/planner_service.hpp"
 #include "robot_agent/service/agent_service.hpp"
 #include "robot_agent/service/sim_backend.hpp"
+#include "shared/exploration/exploration_loop.hpp"
 #include "shared/exploration/metrics.hpp"
 #include "shared/world/load_world.hpp"
 #include "shared/world/reachable_space.hpp"
@@ -177,6 +180,56 @@ TEST(FleetAssignment, OwnEdgesAreThoseOnTheRobotsRegionBorder) {
   const auto own = OwnEdges({on, off}, region, 0.05);
   ASSERT_EQ(own.size(), 1u);
   EXPECT_EQ(own.front().id, 1u);
+}
+
+// KTH 50057024 at the in-process run's start of seed 2 (exploration_run_test.cpp): 0.3 m from
+// a wall's end, facing it, outside the C_r- of its own first region. The planner sends it a
+// goal where it stands, turned by pi (it ended NOK "C_r- empty" or OK at 0.49 % before), and
+// only once at that position.
+TEST(PlannerService, ARobotStuckAtItsStartIsSentToTurnAround) {
+  const world::World world = world::LoadWorld(std::string(FLEETMAP_SOURCE_DIR) +
+                                              "/config/worlds/kth/50057024.world");
+  const config::SensorConfig sensors;
+  exploration::ExplorationOptions eo;
+  eo.seed = 2;
+  const geometry::Pose2 start = exploration::ExplorationRun(world, sensors, eo)
+                                    .true_trajectory().front();
+  PlannerServiceOptions options;
+  options.exploration.strategy = Strategy::kPaperPredicted;
+  options.exploration.selection.select.sensor.max_range_m = sensors.laser.range_max;
+  options.exploration.selection.select.sensor.fov_rad = sensors.laser.field_of_view_rad;
+  PlannerService planner(options);
+  agent::AgentServiceOptions a;
+  a.robot_id = 1;
+  agent::AgentService robot(std::make_unique<agent::SimBackend>(world, sensors, start, 1, 0.0),
+                            sensors, a, start);
+  const messages::VisibilityRegion first = robot.Perceive();
+  planner.OnRegion(first);
+  planner.OnState(robot.State());
+  options.exploration.strict_novalid = true;  // the paper's NOK at the first NOVALID: no recovery
+  PlannerService strict(options);
+  strict.OnRegion(first);
+  strict.OnState(robot.State());
+  EXPECT_FALSE(strict.Decide().has_value());
+  EXPECT_EQ(strict.outcome(), exploration::Outcome::kNok);
+  const auto turn = planner.Decide();
+  ASSERT_TRUE(turn.has_value()) << planner.reason();
+  EXPECT_EQ(planner.decisions().back().selection, "turn around");
+  EXPECT_EQ(turn->kind, messages::GoalKind::kExplore);
+  ASSERT_EQ(turn->path.size(), 1u);
+  EXPECT_NEAR((turn->path.front() - start.Translation()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(geometry::NormalizeAngle(turn->goal.theta - start.theta)), std::numbers::pi,
+              1e-9);
+  const double before = planner.map().union_map().ExploredArea();
+  EXPECT_TRUE(robot.Start(*turn));
+  while (robot.moving()) robot.Step();
+  planner.OnRegion(robot.Perceive());
+  planner.OnState(robot.State());
+  EXPECT_GT(planner.map().union_map().ExploredArea(), 2.0 * before);
+  const auto next = planner.Decide();
+  ASSERT_TRUE(next.has_value()) << planner.reason();
+  EXPECT_NE(planner.decisions().back().selection, "turn around");
+  EXPECT_GT(next->path.size(), 1u);
 }
 
 TEST(PlannerService, WaitsForEveryExpectedRobotAndRefusesGlimpse) {
