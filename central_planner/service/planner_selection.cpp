@@ -102,9 +102,8 @@ std::optional<messages::GoalAssignment> PlannerService::TurnAroundGoal(
   for (const auto& [id, robot] : robots_) {
     if (robot.lost || !robot.has_state) continue;
     const geometry::Vec2 here = robot.pose.Translation();
-    geometry::Vec2 anchor;
-    if (geometry::Contains(context.safe_region, here) ||
-        exploration::FindAnchor(context.safe_region, map_.union_map().Explored(), here,
+    geometry::Vec2 anchor;  // FindAnchor is true as well when `here` lies inside C_r-
+    if (exploration::FindAnchor(context.safe_region, map_.union_map().Explored(), here,
                                 max_escape_m, anchor))
       continue;
     bool turned_here = false;

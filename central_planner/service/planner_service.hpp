@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "central_planner/service/journal_event.hpp"
-#include "shared/exploration/decision_context.hpp"
 #include "shared/common/rng.hpp"
+#include "shared/exploration/decision_context.hpp"
 #include "shared/exploration/exploration_map.hpp"
 #include "shared/exploration/exploration_options.hpp"
 #include "shared/exploration/unexplored_edges.hpp"

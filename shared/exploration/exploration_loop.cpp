@@ -151,10 +151,9 @@ Outcome ExplorationRun::Step() {
 }
 
 bool ExplorationRun::TurnAroundWhenStuck(const Decision& decision) {
+  // has_anchor (FindAnchor) is true as well when the robot stands inside C_r-.
   const geometry::Pose2 here = belief_->estimate();
-  if (options_.strict_novalid || decision.has_anchor ||
-      geometry::Contains(decision.safe_region, here.Translation()))
-    return false;
+  if (options_.strict_novalid || decision.has_anchor) return false;
   for (const geometry::Vec2& p : turned_around_at_)
     if ((p - here.Translation()).norm() <= options_.attempt_radius_m) return false;
   turned_around_at_.push_back(here.Translation());

@@ -11,8 +11,8 @@ mkdir -p "$out"
 pcap="$out/rtps_lo.pcapng" log="$out/tshark.log"
 profile=fleetmap_loopback_udp_only
 
-# One capture of one publisher/echo exchange on a fresh domain; returns 2 when tshark ended before
-# it was stopped (seen once on CI: 0 packets, no log kept), so the caller can try once more.
+# One capture of one publisher/echo exchange on a fresh domain; returns 0, or 2 when tshark ended
+# before it was stopped (seen once on CI: 0 packets, no log kept), so the caller can try once more.
 capture_exchange() {
   domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
   local base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
@@ -40,7 +40,7 @@ capture_exchange() {
     echo "tshark ended on its own before the exchange was over (exit $?); its log:"; cat "$log"
     return 2
   fi
-  wait "$tshark_pid"
+  wait "$tshark_pid" || true   # its own exit status after SIGINT is not the exchange's
 }
 
 capture_exchange || { echo "capturing once more"; capture_exchange; } || {
