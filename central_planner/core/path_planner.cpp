@@ -40,7 +40,8 @@ std::vector<double> PathPlanner::PathLengths(const geometry::Vec2& from,
 }
 
 std::unique_ptr<PathPlanner> MakePathPlanner(const geometry::MultiPolygon& safe_region,
-                                             const PathPlannerOptions& options) {
+                                             const PathPlannerOptions& options,
+                                             VisibilityGraphMemory* memory) {
   if (safe_region.empty()) throw std::invalid_argument("MakePathPlanner: empty safe region");
   if (!(options.simplify_tolerance_m >= 0.0) || !std::isfinite(options.simplify_tolerance_m))
     throw std::invalid_argument("MakePathPlanner: simplify_tolerance_m must be >= 0");
@@ -49,7 +50,7 @@ std::unique_ptr<PathPlanner> MakePathPlanner(const geometry::MultiPolygon& safe_
       VisibilityGraphOptions graph;
       graph.simplify_tolerance_m = options.simplify_tolerance_m;
       graph.simplify_above_vertices = options.simplify_above_vertices;
-      return std::make_unique<VisibilityGraphPlanner>(safe_region, graph);
+      return std::make_unique<VisibilityGraphPlanner>(safe_region, graph, memory);
     }
     case PathPlannerKind::kOmplRrtConnect:
     case PathPlannerKind::kOmplPrmStar: {

@@ -66,8 +66,13 @@ struct PathPlannerOptions {
   std::size_t simplify_above_vertices = 4000;
 };
 
-// Builds a planner for `safe_region`. Throws std::invalid_argument on a bad region or options.
+class VisibilityGraphMemory;
+
+// Builds a planner for `safe_region`. The visibility graph reuses and updates `memory` when
+// given (the same graph, built faster from the last region's; visibility_graph_memory.hpp).
+// Throws std::invalid_argument on a bad region or options.
 std::unique_ptr<PathPlanner> MakePathPlanner(const geometry::MultiPolygon& safe_region,
-                                             const PathPlannerOptions& options = {});
+                                             const PathPlannerOptions& options = {},
+                                             VisibilityGraphMemory* memory = nullptr);
 
 }  // namespace fleetmap::planner

@@ -24,6 +24,7 @@ fleetmap_add_library(planner_paths
           ${_fleetmap_paths_dir}/safe_region.cpp
           ${_fleetmap_paths_dir}/segment_inside.cpp
           ${_fleetmap_paths_dir}/visibility_graph.cpp
+          ${_fleetmap_paths_dir}/visibility_graph_memory.cpp
           ${_fleetmap_paths_dir}/ompl_planner.cpp
   PUBLIC_LINKS fleetmap::geometry
   PRIVATE_LINKS fleetmap_ompl)

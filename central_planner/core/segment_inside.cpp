@@ -133,17 +133,18 @@ bool RegionIndex::SegmentInside(const Segment& segment) const {
   return Contains(segment.a) && Contains(segment.b) && SegmentInsideKnownEnds(segment);
 }
 
-bool RegionIndex::SegmentInsideKnownEnds(const Segment& segment) const {
+std::uint32_t RegionIndex::SegmentBlocker(const Segment& segment) const {
   const Vec2& a = segment.a;
   const Vec2& b = segment.b;
   const double len = (b - a).norm();
-  if (len <= kTouchEpsM) return true;
+  if (len <= kTouchEpsM) return kSegmentInside;
   // Per-thread scratch, so that queries allocate nothing once warm and stay thread-safe.
   thread_local std::vector<double> contacts;
   thread_local std::vector<std::pair<double, double>> along;  // collinear overlaps with edges
   contacts.assign({0.0, 1.0});
   along.clear();
   const double t_eps = kTouchEpsM / len;
+  std::uint32_t crossed = kSegmentInside;
   const bool clear = ForEdgesAlong(segment, [&](std::uint32_t i) {
     const Segment& e = edges_[i];
     const double d1 = Orient(a, b, e.a) / len, d2 = Orient(a, b, e.b) / len;
@@ -166,9 +167,11 @@ bool RegionIndex::SegmentInsideKnownEnds(const Segment& segment) const {
     const double elen = e.Length();
     const double ea = Orient(e.a, e.b, a) / elen, eb = Orient(e.a, e.b, b) / elen;
     if (std::abs(ea) <= kTouchEpsM || std::abs(eb) <= kTouchEpsM) return true;  // touches at an end
-    return (ea > 0) == (eb > 0);  // opposite sides: a proper crossing
+    if ((ea > 0) == (eb > 0)) return true;
+    crossed = i;  // opposite sides: a proper crossing
+    return false;
   });
-  if (!clear) return false;
+  if (!clear) return crossed;
   std::sort(contacts.begin(), contacts.end());
   for (std::size_t k = 0; k + 1 < contacts.size(); ++k) {
     if ((contacts[k + 1] - contacts[k]) * len <= 1e-12) continue;
@@ -176,9 +179,9 @@ bool RegionIndex::SegmentInsideKnownEnds(const Segment& segment) const {
     const bool on_edge = std::any_of(along.begin(), along.end(), [t](const auto& iv) {
       return iv.first <= t && t <= iv.second;
     });
-    if (!on_edge && !Contains(a + t * (b - a))) return false;
+    if (!on_edge && !Contains(a + t * (b - a))) return kSegmentLeaves;
   }
-  return true;
+  return kSegmentInside;
 }
 
 bool RegionIndex::IsAdmissible(const std::vector<Vec2>& path) const {

@@ -35,12 +35,22 @@ class RegionIndex {
   // SegmentInside for callers that already know Contains() holds for both endpoints (graph
   // nodes, a checked start or goal): skips the two endpoint point-in-region tests, which are
   // the costliest part of short queries. The answer is undefined when an endpoint is outside.
-  bool SegmentInsideKnownEnds(const geometry::Segment& segment) const;
+  bool SegmentInsideKnownEnds(const geometry::Segment& segment) const {
+    return SegmentBlocker(segment) == kSegmentInside;
+  }
+  // SegmentInsideKnownEnds that says why a segment is not inside: kSegmentInside, the index
+  // (into Edges()) of a boundary edge it properly crosses, or kSegmentLeaves when it crosses
+  // none but a piece between two contact points lies outside (it leaves through a vertex).
+  static constexpr std::uint32_t kSegmentInside = 0xffffffffu;
+  static constexpr std::uint32_t kSegmentLeaves = 0xfffffffeu;
+  std::uint32_t SegmentBlocker(const geometry::Segment& segment) const;
   // True when the polyline has at least one point and each of its segments is inside.
   bool IsAdmissible(const std::vector<geometry::Vec2>& path) const;
 
   const geometry::Box2& Bounds() const { return bounds_; }
   std::size_t EdgeCount() const { return edges_.size(); }
+  // The boundary edges, ring by ring in the region's order (outer ring, then its holes).
+  const std::vector<geometry::Segment>& Edges() const { return edges_; }
 
  private:
   struct CellRange {

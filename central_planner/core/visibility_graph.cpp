@@ -17,13 +17,6 @@ namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Orientation values (m^2) below this count as collinear in the reflex and tangent tests.
-constexpr double kOrientEps = 1e-12;
-
-// geometry::Orient, inlined for the per-goal tangent scan (same expression, so the same value).
-inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
 
 std::size_t VertexCount(const geometry::MultiPolygon& region) {
   std::size_t n = 0;
@@ -52,7 +45,8 @@ double PolylineLength(const std::vector<Vec2>& path) {
 }  // namespace
 
 VisibilityGraphPlanner::VisibilityGraphPlanner(const geometry::MultiPolygon& safe_region,
-                                               const VisibilityGraphOptions& options)
+                                               const VisibilityGraphOptions& options,
+                                               VisibilityGraphMemory* memory)
     : index_(safe_region) {
   if (!(options.simplify_tolerance_m >= 0.0))
     throw std::invalid_argument("VisibilityGraphPlanner: negative simplify_tolerance_m");
@@ -62,7 +56,7 @@ VisibilityGraphPlanner::VisibilityGraphPlanner(const geometry::MultiPolygon& saf
   } else {
     CollectNodes(safe_region);
   }
-  BuildEdges();
+  BuildEdges(memory != nullptr ? memory->Update(nodes_, safe_region, index_) : VisiblePairs());
   BuildBuckets();
 }
 
@@ -74,7 +68,7 @@ void VisibilityGraphPlanner::CollectNodes(const geometry::MultiPolygon& source) 
     const std::size_t n = ring.size();
     for (std::size_t i = 0; i < n; ++i) {
       const Node node{ring[i], ring[(i + n - 1) % n], ring[(i + 1) % n]};
-      if (geometry::Orient(node.prev, node.p, node.next) < -kOrientEps && index_.Contains(node.p))
+      if (geometry::Orient(node.prev, node.p, node.next) < -kGraphOrientEps && index_.Contains(node.p))
         nodes_.push_back(node);
     }
   };
@@ -84,26 +78,38 @@ void VisibilityGraphPlanner::CollectNodes(const geometry::MultiPolygon& source) 
   }
 }
 
-bool VisibilityGraphPlanner::Tangent(const Node& node, const Vec2& q) {
-  const double o1 = Orient(q, node.p, node.prev);
-  const double o2 = Orient(q, node.p, node.next);
-  return !((o1 > kOrientEps && o2 < -kOrientEps) || (o1 < -kOrientEps && o2 > kOrientEps));
-}
-
-void VisibilityGraphPlanner::BuildEdges() {
-  adjacency_.assign(nodes_.size(), {});
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    for (std::size_t j = i + 1; j < nodes_.size(); ++j) {
+NodePairs VisibilityGraphPlanner::VisiblePairs() const {
+  NodePairs pairs;
+  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < nodes_.size(); ++j) {
       const Node& u = nodes_[i];
       const Node& v = nodes_[j];
       if (!Tangent(u, v.p) || !Tangent(v, u.p)) continue;
-      if (!index_.SegmentInsideKnownEnds({u.p, v.p})) continue;
-      const double len = (v.p - u.p).norm();
-      adjacency_[i].emplace_back(j, len);
-      adjacency_[j].emplace_back(i, len);
-      ++edge_count_;
+      if (index_.SegmentInsideKnownEnds({u.p, v.p})) pairs.emplace_back(i, j);
     }
   }
+  return pairs;
+}
+
+// `pairs` sorted, so every adjacency list is in increasing node order whichever way the pairs
+// were found (the searches break ties by that order).
+void VisibilityGraphPlanner::BuildEdges(const NodePairs& pairs) {
+  adjacency_.assign(nodes_.size(), {});
+  for (const auto& [i, j] : pairs) {
+    const double len = (nodes_[j].p - nodes_[i].p).norm();
+    adjacency_[i].emplace_back(j, len);
+    adjacency_[j].emplace_back(i, len);
+  }
+  edge_count_ = pairs.size();
+}
+
+NodePairs VisibilityGraphPlanner::EdgePairs() const {
+  NodePairs pairs;
+  for (std::uint32_t i = 0; i < adjacency_.size(); ++i)
+    for (const auto& [j, len] : adjacency_[i])
+      if (i < j) pairs.emplace_back(i, static_cast<std::uint32_t>(j));
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 std::vector<VisibilityGraphPlanner::Link> VisibilityGraphPlanner::VisibleNodes(const Vec2& q) const {

@@ -12,6 +12,7 @@
 
 #include "central_planner/core/path_planner.hpp"
 #include "central_planner/core/segment_inside.hpp"
+#include "central_planner/core/visibility_graph_memory.hpp"
 
 namespace fleetmap::planner {
 
@@ -29,10 +30,12 @@ struct VisibilityGraphOptions {
 // Visibility-graph planner over one fixed region; const queries are thread-safe.
 class VisibilityGraphPlanner final : public PathPlanner {
  public:
-  // Builds the graph. Throws std::invalid_argument on a region RegionIndex rejects or on a
-  // negative tolerance.
+  // Builds the graph, from scratch or, given `memory`, from what it kept of the last region it
+  // saw (the same graph, faster when the region changed only in places), and updates `memory`.
+  // Throws std::invalid_argument on a region RegionIndex rejects or on a negative tolerance.
   explicit VisibilityGraphPlanner(const geometry::MultiPolygon& safe_region,
-                                  const VisibilityGraphOptions& options = {});
+                                  const VisibilityGraphOptions& options = {},
+                                  VisibilityGraphMemory* memory = nullptr);
 
   PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const override;
   std::vector<double> PathLengths(const geometry::Vec2& from,
@@ -41,12 +44,12 @@ class VisibilityGraphPlanner final : public PathPlanner {
 
   std::size_t NodeCount() const { return nodes_.size(); }
   std::size_t EdgeCount() const { return edge_count_; }
+  // Every graph edge as a node index pair (i < j), sorted; for tests and benchmarks.
+  NodePairs EdgePairs() const;
   const RegionIndex& Index() const { return index_; }
 
  private:
-  struct Node {
-    geometry::Vec2 p, prev, next;  // the vertex and its ring neighbours
-  };
+  using Node = GraphNode;
   using Link = std::pair<std::size_t, double>;  // node index, length
   // Nodes grouped by a coarse grid, so that PathLengths can bound the candidate keys of a whole
   // group from its box and skip groups that cannot hold a goal's last corner.
@@ -62,10 +65,9 @@ class VisibilityGraphPlanner final : public PathPlanner {
   };
 
   void CollectNodes(const geometry::MultiPolygon& source);
-  void BuildEdges();
-  // A shortest path through `node` may arrive from or leave towards `q` only when the line
-  // from q does not enter the obstacle wedge at the node (both ring neighbours on one side).
-  static bool Tangent(const Node& node, const geometry::Vec2& q);
+  // The bitangent, mutually visible node pairs, tested one by one.
+  NodePairs VisiblePairs() const;
+  void BuildEdges(const NodePairs& pairs);
   std::vector<Link> VisibleNodes(const geometry::Vec2& q) const;
   void BuildBuckets();
   // The length of the shortest path from `from` to `goal` given the search distances `dist`

@@ -6,11 +6,13 @@
 namespace fleetmap::exploration {
 
 void BuildDecisionContext(const map::UnionMap& map, const planner::SafeRegionOptions& safe,
-                          DecisionContext& context) {
+                          DecisionContext& context,
+                          planner::VisibilityGraphMemory* graph_memory) {
   context.safe_region = planner::ComputeSafeRegion(map.Explored(), safe);
   context.full_edges = map.FullEdges();
   context.planner.reset();
-  if (!context.safe_region.empty()) context.planner = planner::MakePathPlanner(context.safe_region);
+  if (!context.safe_region.empty())
+    context.planner = planner::MakePathPlanner(context.safe_region, {}, graph_memory);
 }
 
 planner::SelectionScene MakeScene(const map::UnionMap& map,

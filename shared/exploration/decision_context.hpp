@@ -21,9 +21,11 @@ struct DecisionContext {
 };
 
 // C_r- of `map` (erosion by radius + margin), its full edges and, when C_r- is not empty, the
-// visibility-graph path planner on it.
+// visibility-graph path planner on it, built from `graph_memory` when given (the graph of the
+// caller's last decision; the same planner, faster).
 void BuildDecisionContext(const map::UnionMap& map, const planner::SafeRegionOptions& safe,
-                          DecisionContext& context);
+                          DecisionContext& context,
+                          planner::VisibilityGraphMemory* graph_memory = nullptr);
 
 // The anchor for a robot at `here`: `here` itself when it lies in the safe region, else the
 // closest point of the safe region, moved 1 mm inward, when it is at most max_escape_m away
