@@ -82,20 +82,32 @@ std::vector<std::uint32_t> SegmentIndex::Query(const geometry::Box2& box) const 
   return out;
 }
 
-bool SegmentIndex::Clear(const geometry::Vec2& a, const geometry::Vec2& b) const {
-  const geometry::Segment query{a, b};
-  for (std::uint32_t i : Query(SegmentBox(query))) {
-    if (geometry::SegmentsIntersect(query, segments_[i])) return false;
-  }
+template <typename Fn>
+bool SegmentIndex::Visit(const geometry::Box2& box, Fn&& fn) const {
+  if (segments_.empty() || box.IsEmpty() || !BoxesMeet(box, bounds_)) return true;
+  int c0, r0, c1, r1;
+  CellRange(box, c0, r0, c1, r1);
+  for (int r = r0; r <= r1; ++r)
+    for (int c = c0; c <= c1; ++c)
+      for (const std::uint32_t i : cells_[Cell(c, r)])
+        if (BoxesMeet(box, SegmentBox(segments_[i])) && !fn(i)) return false;
   return true;
 }
 
+bool SegmentIndex::Clear(const geometry::Vec2& a, const geometry::Vec2& b) const {
+  const geometry::Segment query{a, b};
+  return Visit(SegmentBox(query), [&](std::uint32_t i) {
+    return !geometry::SegmentsIntersect(query, segments_[i]);
+  });
+}
+
 double SegmentIndex::Distance(const geometry::Vec2& p, double cap) const {
-  geometry::Box2 box{p - geometry::Vec2(cap, cap), p + geometry::Vec2(cap, cap)};
-  double best = cap;
-  for (std::uint32_t i : Query(box)) {
+  const geometry::Box2 box{p - geometry::Vec2(cap, cap), p + geometry::Vec2(cap, cap)};
+  double best = cap;  // a minimum: the visiting order and repeats do not change it
+  Visit(box, [&](std::uint32_t i) {
     best = std::min(best, geometry::DistanceToSegment(p, segments_[i]));
-  }
+    return true;
+  });
   return best;
 }
 

@@ -30,6 +30,10 @@ class SegmentIndex {
  private:
   std::size_t Cell(int col, int row) const { return static_cast<std::size_t>(row) * cols_ + col; }
   void CellRange(const geometry::Box2& box, int& c0, int& r0, int& c1, int& r1) const;
+  // Calls fn(i) for every segment whose box meets `box`, with repeats (no allocation, unlike
+  // Query); stops when fn returns false. Returns false when stopped.
+  template <typename Fn>
+  bool Visit(const geometry::Box2& box, Fn&& fn) const;
 
   std::vector<geometry::Segment> segments_;
   geometry::Box2 bounds_;
