@@ -68,8 +68,8 @@ void VisibilityGraphPlanner::CollectNodes(const geometry::MultiPolygon& source) 
     const std::size_t n = ring.size();
     for (std::size_t i = 0; i < n; ++i) {
       const Node node{ring[i], ring[(i + n - 1) % n], ring[(i + 1) % n]};
-      if (geometry::Orient(node.prev, node.p, node.next) < -kGraphOrientEps && index_.Contains(node.p))
-        nodes_.push_back(node);
+      const bool reflex = geometry::Orient(node.prev, node.p, node.next) < -kGraphOrientEps;
+      if (reflex && index_.Contains(node.p)) nodes_.push_back(node);
     }
   };
   for (const geometry::Polygon& polygon : source) {

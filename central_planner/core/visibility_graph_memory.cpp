@@ -46,7 +46,9 @@ using EdgeKey = Key<4>;
 NodeKey KeyOf(const GraphNode& n) {
   return {{n.p.x(), n.p.y(), n.prev.x(), n.prev.y(), n.next.x(), n.next.y()}};
 }
-EdgeKey KeyOf(const Segment& e) { return {{e.a.x(), e.a.y(), e.b.x(), e.b.y()}}; }
+EdgeKey KeyOf(const Segment& e) {
+  return {{e.a.x(), e.a.y(), e.b.x(), e.b.y()}};
+}
 
 // The boundary edges of `region` in RegionIndex's order, each oriented with the region on its
 // left (outer rings counter-clockwise, holes clockwise).
@@ -165,10 +167,10 @@ struct VisibilityGraphMemory::Impl {
   // Scratch of one update.
   const std::vector<GraphNode>* nodes = nullptr;
   const RegionIndex* index = nullptr;
-  std::vector<std::uint32_t> ids;         // node index -> id
-  std::vector<std::uint32_t> new_nodes;   // indices of the nodes without a record before
-  std::vector<std::uint32_t> edge_of;     // RegionIndex edge -> edge id
-  std::vector<std::uint32_t> removed;     // edge ids that left the region
+  std::vector<std::uint32_t> ids;        // node index -> id
+  std::vector<std::uint32_t> new_nodes;  // indices of the nodes without a record before
+  std::vector<std::uint32_t> edge_of;    // RegionIndex edge -> edge id
+  std::vector<std::uint32_t> removed;    // edge ids that left the region
   std::vector<Segment> changed;
   std::vector<Pair> next_visible, next_leaves;
 
@@ -183,9 +185,17 @@ struct VisibilityGraphMemory::Impl {
   void MapNodes();
   void MapEdges(const geometry::MultiPolygon& region);
   void Test(std::uint32_t i, std::uint32_t j);
+  // Keeps each pair of `pairs` (visible when `inside`, else leaving through a vertex) whose
+  // segment meets no changed edge, and tests the others.
   void Revisit(const std::vector<Pair>& pairs, const ChangedEdges& changes, bool inside);
+  // Tests the pairs blocked by an edge that left the region.
+  void TestBlockedByRemoved();
+  // Tests the bitangent pairs with a new node.
+  void TestNewNodes();
   void Compact();
   NodePairs Result() const;
+  NodePairs Run(const std::vector<GraphNode>& current, const geometry::MultiPolygon& region,
+                const RegionIndex& region_index);
 };
 
 void VisibilityGraphMemory::Impl::MapNodes() {
@@ -267,6 +277,31 @@ void VisibilityGraphMemory::Impl::Revisit(const std::vector<Pair>& pairs,
   }
 }
 
+void VisibilityGraphMemory::Impl::TestBlockedByRemoved() {
+  for (const std::uint32_t id : removed) {
+    const std::vector<Pair> blocked = std::move(edge_records[id].blocked);
+    edge_records[id].blocked = {};
+    for (const Pair& pair : blocked) {
+      if (!Live(pair)) continue;
+      const auto [i, j] = Indices(pair);
+      Test(i, j);
+    }
+  }
+}
+
+void VisibilityGraphMemory::Impl::TestNewNodes() {
+  const std::vector<GraphNode>& n = *nodes;
+  std::vector<bool> is_new(n.size(), false);
+  for (const std::uint32_t k : new_nodes) is_new[k] = true;
+  for (const std::uint32_t k : new_nodes) {
+    for (std::uint32_t j = 0; j < n.size(); ++j) {
+      if (j == k || (is_new[j] && j < k)) continue;  // each pair of new nodes once
+      const auto [lo, hi] = std::minmax(j, k);
+      if (Tangent(n[lo], n[hi].p) && Tangent(n[hi], n[lo].p)) Test(lo, hi);
+    }
+  }
+}
+
 void VisibilityGraphMemory::Impl::Compact() {
   std::vector<std::uint32_t> node_map(node_records.size(), kGone);
   std::vector<NodeRecord> nodes_kept;
@@ -276,7 +311,9 @@ void VisibilityGraphMemory::Impl::Compact() {
     nodes_kept.push_back(node_records[id]);
   }
   const auto remap = [&](std::vector<Pair>& pairs) {
-    std::erase_if(pairs, [&](const Pair& p) { return node_map[p.first] == kGone || node_map[p.second] == kGone; });
+    std::erase_if(pairs, [&](const Pair& p) {
+      return node_map[p.first] == kGone || node_map[p.second] == kGone;
+    });
     for (Pair& p : pairs) p = {node_map[p.first], node_map[p.second]};
   };
   std::vector<EdgeRecord> edges_kept;
@@ -314,11 +351,22 @@ const VisibilityGraphMemory::Stats& VisibilityGraphMemory::LastStats() const {
 NodePairs VisibilityGraphMemory::Update(const std::vector<GraphNode>& nodes,
                                         const geometry::MultiPolygon& region,
                                         const RegionIndex& index) {
-  Impl& m = *impl_;
+  try {
+    return impl_->Run(nodes, region, index);
+  } catch (...) {
+    impl_ = std::make_unique<Impl>();  // forget a half-done update: the next one starts afresh
+    throw;
+  }
+}
+
+NodePairs VisibilityGraphMemory::Impl::Run(const std::vector<GraphNode>& current,
+                                           const geometry::MultiPolygon& region,
+                                           const RegionIndex& region_index) {
+  Impl& m = *this;
   ++m.update;
   m.stats = {};
-  m.nodes = &nodes;
-  m.index = &index;
+  m.nodes = &current;
+  m.index = &region_index;
   m.MapNodes();
   m.MapEdges(region);
   const ChangedEdges changes(m.changed);
@@ -326,31 +374,14 @@ NodePairs VisibilityGraphMemory::Update(const std::vector<GraphNode>& nodes,
   m.next_leaves.clear();
   m.Revisit(m.visible, changes, true);
   m.Revisit(m.leaves, changes, false);
-  for (const std::uint32_t id : m.removed) {
-    const std::vector<Impl::Pair> blocked = std::move(m.edge_records[id].blocked);
-    m.edge_records[id].blocked = {};
-    for (const Impl::Pair& pair : blocked) {
-      if (!m.Live(pair)) continue;
-      const auto [i, j] = m.Indices(pair);
-      m.Test(i, j);
-    }
-  }
-  std::vector<bool> is_new(nodes.size(), false);
-  for (const std::uint32_t k : m.new_nodes) is_new[k] = true;
-  for (const std::uint32_t k : m.new_nodes) {
-    for (std::uint32_t j = 0; j < nodes.size(); ++j) {
-      if (j == k || (is_new[j] && j < k)) continue;
-      const auto [lo, hi] = std::minmax(j, k);
-      if (!Tangent(nodes[lo], nodes[hi].p) || !Tangent(nodes[hi], nodes[lo].p)) continue;
-      m.Test(lo, hi);
-    }
-  }
+  m.TestBlockedByRemoved();
+  m.TestNewNodes();
   std::swap(m.visible, m.next_visible);
   std::swap(m.leaves, m.next_leaves);
-  m.stats.nodes = nodes.size();
+  m.stats.nodes = current.size();
   m.stats.new_nodes = m.new_nodes.size();
   m.stats.changed_edges = m.changed.size();
-  if (m.gone_records > nodes.size() + m.edge_ids.size()) m.Compact();
+  if (m.gone_records > current.size() + m.edge_ids.size()) m.Compact();
   NodePairs out = m.Result();
   m.nodes = nullptr;
   m.index = nullptr;

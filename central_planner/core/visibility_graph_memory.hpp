@@ -35,7 +35,8 @@ inline constexpr double kGraphOrientEps = 1e-12;
 // A shortest path through `node` may arrive from or leave towards `q` only when the line from
 // q does not enter the obstacle wedge at the node (both ring neighbours on one side).
 inline bool Tangent(const GraphNode& node, const geometry::Vec2& q) {
-  const auto orient = [](const geometry::Vec2& a, const geometry::Vec2& b, const geometry::Vec2& c) {
+  const auto orient = [](const geometry::Vec2& a, const geometry::Vec2& b,
+                         const geometry::Vec2& c) {
     return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
   };
   const double o1 = orient(q, node.p, node.prev);

@@ -38,7 +38,8 @@ MultiPolygon Disc(const Vec2& c, double r) {
 }
 
 // Builds the graph of `safe` from scratch and with `memory`, and expects the same edges.
-void ExpectSameGraph(const MultiPolygon& safe, VisibilityGraphMemory& memory, const std::string& what) {
+void ExpectSameGraph(const MultiPolygon& safe, VisibilityGraphMemory& memory,
+                     const std::string& what) {
   const VisibilityGraphPlanner scratch(safe);
   const VisibilityGraphPlanner incremental(safe, {}, &memory);
   ASSERT_EQ(incremental.NodeCount(), scratch.NodeCount()) << what;
