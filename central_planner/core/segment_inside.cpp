@@ -26,15 +26,6 @@ inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
-Box2 SlackBox(const Segment& e) {
-  Box2 box = Box2::Empty();
-  box.Expand(e.a);
-  box.Expand(e.b);
-  box.min -= Vec2(kBucketSlackM, kBucketSlackM);
-  box.max += Vec2(kBucketSlackM, kBucketSlackM);
-  return box;
-}
-
 // Parameter of p projected on a->b (|b - a| = len > 0).
 double Project(const Vec2& a, const Vec2& b, double len, const Vec2& p) {
   return (p - a).dot(b - a) / (len * len);
@@ -64,7 +55,7 @@ RegionIndex::RegionIndex(const geometry::MultiPolygon& region) {
   ny_ = static_cast<long>(h / cell_) + 1;
   std::vector<std::uint32_t> counts(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
   const auto for_cells = [this](const Segment& e, auto&& fn) {
-    const CellRange r = RangeOf(SlackBox(e));
+    const CellRange r = RangeOf(geometry::BoundingBox(e, kBucketSlackM));
     for (long cy = r.y0; cy <= r.y1; ++cy)
       for (long cx = r.x0; cx <= r.x1; ++cx) fn(static_cast<std::size_t>(cy * nx_ + cx));
   };

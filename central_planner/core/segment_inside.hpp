@@ -39,7 +39,7 @@ class RegionIndex {
     return SegmentBlocker(segment) == kSegmentInside;
   }
   // SegmentInsideKnownEnds that says why a segment is not inside: kSegmentInside, the index
-  // (into Edges()) of a boundary edge it properly crosses, or kSegmentLeaves when it crosses
+  // (in ring order) of a boundary edge it properly crosses, or kSegmentLeaves when it crosses
   // none but a piece between two contact points lies outside (it leaves through a vertex).
   static constexpr std::uint32_t kSegmentInside = 0xffffffffu;
   static constexpr std::uint32_t kSegmentLeaves = 0xfffffffeu;
@@ -49,8 +49,6 @@ class RegionIndex {
 
   const geometry::Box2& Bounds() const { return bounds_; }
   std::size_t EdgeCount() const { return edges_.size(); }
-  // The boundary edges, ring by ring in the region's order (outer ring, then its holes).
-  const std::vector<geometry::Segment>& Edges() const { return edges_; }
 
  private:
   struct CellRange {

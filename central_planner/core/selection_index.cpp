@@ -9,18 +9,6 @@ namespace {
 
 constexpr double kMaxCells = 1 << 20;
 
-geometry::Box2 SegmentBox(const geometry::Segment& s) {
-  geometry::Box2 box = geometry::Box2::Empty();
-  box.Expand(s.a);
-  box.Expand(s.b);
-  return box;
-}
-
-bool BoxesMeet(const geometry::Box2& a, const geometry::Box2& b) {
-  return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
-         b.min.y() <= a.max.y();
-}
-
 }  // namespace
 
 SegmentIndex::SegmentIndex(std::vector<geometry::Segment> segments, double cell_m)
@@ -32,7 +20,7 @@ SegmentIndex::SegmentIndex(std::vector<geometry::Segment> segments, double cell_
     if (!s.a.allFinite() || !s.b.allFinite()) {
       throw std::invalid_argument("SegmentIndex: non-finite segment");
     }
-    bounds_.Expand(SegmentBox(s));
+    bounds_.Expand(geometry::BoundingBox(s));
   }
   if (segments_.empty()) {
     bounds_ = geometry::Box2{};
@@ -45,7 +33,7 @@ SegmentIndex::SegmentIndex(std::vector<geometry::Segment> segments, double cell_
   cells_.assign(static_cast<std::size_t>(cols_) * rows_, {});
   for (std::uint32_t i = 0; i < segments_.size(); ++i) {
     int c0, r0, c1, r1;
-    CellRange(SegmentBox(segments_[i]), c0, r0, c1, r1);
+    CellRange(geometry::BoundingBox(segments_[i]), c0, r0, c1, r1);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) cells_[Cell(c, r)].push_back(i);
     }
@@ -67,13 +55,13 @@ void SegmentIndex::CellRange(const geometry::Box2& box, int& c0, int& r0, int& c
 
 std::vector<std::uint32_t> SegmentIndex::Query(const geometry::Box2& box) const {
   std::vector<std::uint32_t> out;
-  if (segments_.empty() || box.IsEmpty() || !BoxesMeet(box, bounds_)) return out;
+  if (segments_.empty() || box.IsEmpty() || !box.Meets(bounds_)) return out;
   int c0, r0, c1, r1;
   CellRange(box, c0, r0, c1, r1);
   for (int r = r0; r <= r1; ++r) {
     for (int c = c0; c <= c1; ++c) {
       for (std::uint32_t i : cells_[Cell(c, r)]) {
-        if (BoxesMeet(box, SegmentBox(segments_[i]))) out.push_back(i);
+        if (box.Meets(geometry::BoundingBox(segments_[i]))) out.push_back(i);
       }
     }
   }
@@ -84,21 +72,20 @@ std::vector<std::uint32_t> SegmentIndex::Query(const geometry::Box2& box) const 
 
 template <typename Fn>
 bool SegmentIndex::Visit(const geometry::Box2& box, Fn&& fn) const {
-  if (segments_.empty() || box.IsEmpty() || !BoxesMeet(box, bounds_)) return true;
+  if (segments_.empty() || box.IsEmpty() || !box.Meets(bounds_)) return true;
   int c0, r0, c1, r1;
   CellRange(box, c0, r0, c1, r1);
   for (int r = r0; r <= r1; ++r)
     for (int c = c0; c <= c1; ++c)
       for (const std::uint32_t i : cells_[Cell(c, r)])
-        if (BoxesMeet(box, SegmentBox(segments_[i])) && !fn(i)) return false;
+        if (box.Meets(geometry::BoundingBox(segments_[i])) && !fn(i)) return false;
   return true;
 }
 
 bool SegmentIndex::Clear(const geometry::Vec2& a, const geometry::Vec2& b) const {
   const geometry::Segment query{a, b};
-  return Visit(SegmentBox(query), [&](std::uint32_t i) {
-    return !geometry::SegmentsIntersect(query, segments_[i]);
-  });
+  return Visit(geometry::BoundingBox(query),
+               [&](std::uint32_t i) { return !geometry::SegmentsIntersect(query, segments_[i]); });
 }
 
 double SegmentIndex::Distance(const geometry::Vec2& p, double cap) const {

@@ -68,20 +68,6 @@ std::vector<Segment> OrientedEdges(const geometry::MultiPolygon& region) {
   return out;
 }
 
-Box2 BoxOf(const Segment& s, double slack) {
-  Box2 box = Box2::Empty();
-  box.Expand(s.a);
-  box.Expand(s.b);
-  box.min -= Vec2(slack, slack);
-  box.max += Vec2(slack, slack);
-  return box;
-}
-
-bool BoxesMeet(const Box2& a, const Box2& b) {
-  return a.min.x() <= b.max.x() && b.min.x() <= a.max.x() && a.min.y() <= b.max.y() &&
-         b.min.y() <= a.max.y();
-}
-
 double SegmentDistance(const Segment& s, const Segment& t) {
   if (geometry::SegmentsIntersect(s, t)) return 0.0;
   return std::min({geometry::DistanceToSegment(s.a, t), geometry::DistanceToSegment(s.b, t),
@@ -93,27 +79,25 @@ class ChangedEdges {
  public:
   explicit ChangedEdges(std::vector<Segment> edges) : edges_(std::move(edges)) {
     if (edges_.empty()) return;
-    for (const Segment& e : edges_) box_.Expand(BoxOf(e, kChangedEpsM));
+    for (const Segment& e : edges_) box_.Expand(geometry::BoundingBox(e, kChangedEpsM));
     const double area = std::max(box_.Width() * box_.Height(), 1e-12);
     cell_ = std::max(std::sqrt(area / static_cast<double>(edges_.size())) * 2.0, 1e-3);
     nx_ = static_cast<long>(box_.Width() / cell_) + 1;
     ny_ = static_cast<long>(box_.Height() / cell_) + 1;
     cells_.resize(static_cast<std::size_t>(nx_ * ny_));
     for (std::uint32_t i = 0; i < edges_.size(); ++i) {
-      const Box2 b = BoxOf(edges_[i], kChangedEpsM);
+      const Box2 b = geometry::BoundingBox(edges_[i], kChangedEpsM);
       for (long cy = Row(b.min.y()); cy <= Row(b.max.y()); ++cy)
         for (long cx = Column(b.min.x()); cx <= Column(b.max.x()); ++cx)
           cells_[static_cast<std::size_t>(cy * nx_ + cx)].push_back(i);
     }
   }
 
-  std::size_t size() const { return edges_.size(); }
-
   // True when the segment comes within kChangedEpsM of a changed edge.
   bool Meet(const Segment& s) const {
     if (edges_.empty()) return false;
-    const Box2 b = BoxOf(s, kChangedEpsM);
-    if (!BoxesMeet(b, box_)) return false;
+    const Box2 b = geometry::BoundingBox(s, kChangedEpsM);
+    if (!b.Meets(box_)) return false;
     for (long cy = Row(b.min.y()); cy <= Row(b.max.y()); ++cy)
       for (long cx = Column(b.min.x()); cx <= Column(b.max.x()); ++cx)
         for (const std::uint32_t i : cells_[static_cast<std::size_t>(cy * nx_ + cx)])
@@ -150,8 +134,7 @@ struct VisibilityGraphMemory::Impl {
   };
   struct EdgeRecord {
     Segment edge;
-    std::uint64_t seen = 0;  // the update that last saw it in the region
-    bool alive = true;
+    std::uint64_t seen = 0;     // the last update that saw it in the region: alive while current
     std::vector<Pair> blocked;  // pairs whose segment properly crosses it
   };
 
@@ -233,7 +216,7 @@ void VisibilityGraphMemory::Impl::MapEdges(const geometry::MultiPolygon& region)
     const auto [it, inserted] =
         edge_ids.try_emplace(KeyOf(edges[k]), static_cast<std::uint32_t>(edge_records.size()));
     if (inserted) {
-      edge_records.push_back({edges[k], update, true, {}});
+      edge_records.push_back({edges[k], update, {}});
       changed.push_back(edges[k]);
     }
     edge_records[it->second].seen = update;
@@ -241,8 +224,7 @@ void VisibilityGraphMemory::Impl::MapEdges(const geometry::MultiPolygon& region)
   }
   for (std::uint32_t id = 0; id < edge_records.size(); ++id) {
     EdgeRecord& r = edge_records[id];
-    if (!r.alive || r.seen == update) continue;
-    r.alive = false;
+    if (r.seen + 1 != update) continue;  // still here, or gone before the last update
     ++gone_records;
     changed.push_back(r.edge);
     removed.push_back(id);
@@ -318,7 +300,7 @@ void VisibilityGraphMemory::Impl::Compact() {
   };
   std::vector<EdgeRecord> edges_kept;
   for (EdgeRecord& r : edge_records) {
-    if (!r.alive) continue;
+    if (r.seen != update) continue;
     remap(r.blocked);
     edges_kept.push_back(std::move(r));
   }
@@ -362,29 +344,28 @@ NodePairs VisibilityGraphMemory::Update(const std::vector<GraphNode>& nodes,
 NodePairs VisibilityGraphMemory::Impl::Run(const std::vector<GraphNode>& current,
                                            const geometry::MultiPolygon& region,
                                            const RegionIndex& region_index) {
-  Impl& m = *this;
-  ++m.update;
-  m.stats = {};
-  m.nodes = &current;
-  m.index = &region_index;
-  m.MapNodes();
-  m.MapEdges(region);
-  const ChangedEdges changes(m.changed);
-  m.next_visible.clear();
-  m.next_leaves.clear();
-  m.Revisit(m.visible, changes, true);
-  m.Revisit(m.leaves, changes, false);
-  m.TestBlockedByRemoved();
-  m.TestNewNodes();
-  std::swap(m.visible, m.next_visible);
-  std::swap(m.leaves, m.next_leaves);
-  m.stats.nodes = current.size();
-  m.stats.new_nodes = m.new_nodes.size();
-  m.stats.changed_edges = m.changed.size();
-  if (m.gone_records > current.size() + m.edge_ids.size()) m.Compact();
-  NodePairs out = m.Result();
-  m.nodes = nullptr;
-  m.index = nullptr;
+  ++update;
+  stats = {};
+  nodes = &current;
+  index = &region_index;
+  MapNodes();
+  MapEdges(region);
+  const ChangedEdges changes(changed);
+  next_visible.clear();
+  next_leaves.clear();
+  Revisit(visible, changes, true);
+  Revisit(leaves, changes, false);
+  TestBlockedByRemoved();
+  TestNewNodes();
+  std::swap(visible, next_visible);
+  std::swap(leaves, next_leaves);
+  stats.nodes = current.size();
+  stats.new_nodes = new_nodes.size();
+  stats.changed_edges = changed.size();
+  if (gone_records > current.size() + edge_ids.size()) Compact();
+  NodePairs out = Result();
+  nodes = nullptr;
+  index = nullptr;
   return out;
 }
 

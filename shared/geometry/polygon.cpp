@@ -23,6 +23,15 @@ Box2 Box2::Empty() {
   return {Vec2(inf, inf), Vec2(-inf, -inf)};
 }
 
+Box2 BoundingBox(const Segment& s, double slack) {
+  Box2 box = Box2::Empty();
+  box.Expand(s.a);
+  box.Expand(s.b);
+  box.min -= Vec2(slack, slack);
+  box.max += Vec2(slack, slack);
+  return box;
+}
+
 double SignedArea(const Ring& ring) {
   double twice = 0.0;
   const std::size_t n = ring.size();

@@ -30,6 +30,11 @@ struct Box2 {
   void Expand(const Box2& other);
   static Box2 Empty();
   bool IsEmpty() const { return max.x() < min.x() || max.y() < min.y(); }
+  // True when the two closed boxes share a point.
+  bool Meets(const Box2& o) const {
+    return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
+           o.min.y() <= max.y();
+  }
 };
 
 // Shoelace area: positive for counter-clockwise rings.
@@ -51,6 +56,8 @@ bool Contains(const MultiPolygon& polygons, const Vec2& p);
 Segment Edge(const Ring& ring, std::size_t i);
 Box2 BoundingBox(const Ring& ring);
 Box2 BoundingBox(const MultiPolygon& polygons);
+// The segment's box, grown by `slack` on every side.
+Box2 BoundingBox(const Segment& s, double slack = 0.0);
 Ring Transform(const Ring& ring, const Pose2& pose);
 // Drops consecutive duplicates (closer than eps) and vertices collinear within eps.
 Ring RemoveDegenerateVertices(const Ring& ring, double eps);
