@@ -85,38 +85,87 @@ std::optional<double> GoalHeading(const SensorModel& sensor, const Candidate& ca
   return std::atan2(d.y(), d.x());
 }
 
-GeometricScoring ScoreGeometric(const SelectionScene& scene, const SceneIndex& index,
-                                const RobotContext& robot, const SensorModel& sensor,
-                                const SamplerOptions& sampler, const UtilityOptions& utility,
-                                Rng& rng) {
+Step1Ranking::Step1Ranking(const SelectionScene& scene, const SceneIndex& index,
+                           const RobotContext& robot, const SensorModel& sensor,
+                           const SamplerOptions& sampler, const UtilityOptions& utility, Rng& rng)
+    : scene_(scene), utility_(utility), from_(robot.pose.Translation()) {
   Validate(utility);
   if (!std::isfinite(robot.gamma) || robot.gamma < 0.0) {
     throw std::invalid_argument("selection: robot gamma must be finite and >= 0");
   }
-  GeometricScoring out;
   SampleResult samples = SampleCandidates(scene, index, sensor, sampler, rng);
-  out.stats = samples.stats;
-  if (samples.candidates.empty()) return out;
-  std::vector<geometry::Vec2> goals;
-  goals.reserve(samples.candidates.size());
-  for (const Candidate& c : samples.candidates) goals.push_back(c.pose.Translation());
-  const std::vector<double> lengths = scene.planner.PathLengths(robot.pose.Translation(), goals);
+  counts_.stats = samples.stats;
   const FreeEdgeIndex free_edges(scene.free_edges);
-  for (std::size_t i = 0; i < samples.candidates.size(); ++i) {
-    const double s = i < lengths.size() ? lengths[i] : std::numeric_limits<double>::infinity();
-    if (!std::isfinite(s) || s < 0.0) {
-      ++out.unreachable;
-      continue;
-    }
-    ScoredCandidate sc = Step1Terms(scene, free_edges, robot, sensor, samples.candidates[i], s);
-    sc.log_t_step1 = LogUtilityStep1(sc.terms, utility);
-    sc.score = sc.log_t_step1;
-    out.candidates.push_back(std::move(sc));
+  // The straight line, shortened by a relative 1e-9 so that rounding in a path's length (a
+  // path through a node on the line) cannot make the bound fall below the true score.
+  constexpr double kShorter = 1.0 - 1e-9;
+  for (const Candidate& c : samples.candidates) {
+    const double line = (c.pose.Translation() - from_).norm();
+    all_.push_back(Step1Terms(scene, free_edges, robot, sensor, c, line * kShorter));
+    bound_.push_back(LogUtilityStep1(all_.back().terms, utility));
   }
-  std::stable_sort(out.candidates.begin(), out.candidates.end(),
-                   [](const ScoredCandidate& a, const ScoredCandidate& b) {
-                     return a.log_t_step1 > b.log_t_step1;
-                   });
+  by_bound_.resize(all_.size());
+  for (std::size_t i = 0; i < by_bound_.size(); ++i) by_bound_[i] = i;
+  std::stable_sort(by_bound_.begin(), by_bound_.end(),
+                   [this](std::size_t a, std::size_t b) { return bound_[a] > bound_[b]; });
+  counts_.unscored = all_.size();
+}
+
+// The ranking's order: higher score first, then sampling order.
+bool Step1Ranking::Precedes(std::size_t a, double score_a, std::size_t b, double score_b) const {
+  return score_a > score_b || (score_a == score_b && a < b);
+}
+
+bool Step1Ranking::ScoredAfter(std::size_t a, std::size_t b) const {
+  return Precedes(b, all_[b].log_t_step1, a, all_[a].log_t_step1);
+}
+
+void Step1Ranking::Score(std::size_t i) {
+  --counts_.unscored;
+  const double s = lengths_->Length(all_[i].candidate.pose.Translation());
+  if (!std::isfinite(s) || s < 0.0) {
+    ++counts_.unreachable;
+    return;
+  }
+  ScoredCandidate& c = all_[i];
+  c.terms.s = s;
+  c.log_t_step1 = LogUtilityStep1(c.terms, utility_);
+  c.score = c.log_t_step1;
+  ++counts_.scored;
+  scored_.push_back(i);
+  std::push_heap(scored_.begin(), scored_.end(),
+                 [this](std::size_t a, std::size_t b) { return ScoredAfter(a, b); });
+}
+
+const ScoredCandidate* Step1Ranking::Next() {
+  if (!lengths_ && !all_.empty()) lengths_ = scene_.planner.LengthsFrom(from_);
+  // A candidate without a length can come before the best scored one only if its bound does.
+  while (next_unscored_ < by_bound_.size()) {
+    const std::size_t u = by_bound_[next_unscored_];
+    if (!scored_.empty() &&
+        !Precedes(u, bound_[u], scored_.front(), all_[scored_.front()].log_t_step1))
+      break;
+    ++next_unscored_;
+    Score(u);
+  }
+  if (scored_.empty()) return nullptr;
+  std::pop_heap(scored_.begin(), scored_.end(),
+                [this](std::size_t a, std::size_t b) { return ScoredAfter(a, b); });
+  const std::size_t best = scored_.back();
+  scored_.pop_back();
+  return &all_[best];
+}
+
+Step1Counts Step1Ranking::Counts() const { return counts_; }
+
+GeometricScoring ScoreGeometric(const SelectionScene& scene, const SceneIndex& index,
+                                const RobotContext& robot, const SensorModel& sensor,
+                                const SamplerOptions& sampler, const UtilityOptions& utility,
+                                Rng& rng) {
+  Step1Ranking ranking(scene, index, robot, sensor, sampler, utility, rng);
+  GeometricScoring out;
+  while (const ScoredCandidate* c = ranking.Next()) out.candidates.push_back(*c);
+  out.counts = ranking.Counts();
   return out;
 }
 

@@ -28,14 +28,35 @@ const char* ToString(PathPlannerKind kind) {
   return "unknown";
 }
 
+namespace {
+
+// PathPlanner's default query: one ShortestPath per goal.
+class ShortestPathLengths final : public PathLengthQuery {
+ public:
+  ShortestPathLengths(const PathPlanner& planner, const geometry::Vec2& from)
+      : planner_(planner), from_(from) {}
+  double Length(const geometry::Vec2& goal) override {
+    const PathResult r = planner_.ShortestPath(from_, goal);
+    return r.ok() ? r.length_m : std::numeric_limits<double>::infinity();
+  }
+
+ private:
+  const PathPlanner& planner_;
+  geometry::Vec2 from_;
+};
+
+}  // namespace
+
+std::unique_ptr<PathLengthQuery> PathPlanner::LengthsFrom(const geometry::Vec2& from) const {
+  return std::make_unique<ShortestPathLengths>(*this, from);
+}
+
 std::vector<double> PathPlanner::PathLengths(const geometry::Vec2& from,
                                              const std::vector<geometry::Vec2>& goals) const {
+  const std::unique_ptr<PathLengthQuery> query = LengthsFrom(from);
   std::vector<double> lengths;
   lengths.reserve(goals.size());
-  for (const geometry::Vec2& goal : goals) {
-    const PathResult r = ShortestPath(from, goal);
-    lengths.push_back(r.ok() ? r.length_m : std::numeric_limits<double>::infinity());
-  }
+  for (const geometry::Vec2& goal : goals) lengths.push_back(query->Length(goal));
   return lengths;
 }
 

@@ -39,15 +39,27 @@ struct PathResult {
   bool ok() const { return status == PathStatus::kFound; }
 };
 
+// Admissible path lengths from one fixed start, asked goal by goal, for callers that need the
+// lengths of only some of their goals (the selection's bounded step 1). Valid while the planner
+// that made it lives.
+class PathLengthQuery {
+ public:
+  virtual ~PathLengthQuery() = default;
+  // The shortest admissible path length from the start to `goal`; infinity when unreachable.
+  virtual double Length(const geometry::Vec2& goal) = 0;
+};
+
 // Shortest admissible paths inside one fixed safe region.
 class PathPlanner {
  public:
   virtual ~PathPlanner() = default;
   virtual PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const = 0;
-  // Path lengths from one start to many goals (infinity where unreachable). The default calls
-  // ShortestPath per goal; the visibility graph runs one Dijkstra.
-  virtual std::vector<double> PathLengths(const geometry::Vec2& from,
-                                          const std::vector<geometry::Vec2>& goals) const;
+  // Lengths from `from`, goal by goal. The default calls ShortestPath per goal; the visibility
+  // graph runs one Dijkstra from `from` here and answers each goal from it.
+  virtual std::unique_ptr<PathLengthQuery> LengthsFrom(const geometry::Vec2& from) const;
+  // Path lengths from one start to many goals (infinity where unreachable), by LengthsFrom.
+  std::vector<double> PathLengths(const geometry::Vec2& from,
+                                  const std::vector<geometry::Vec2>& goals) const;
   virtual std::string Name() const = 0;
 };
 

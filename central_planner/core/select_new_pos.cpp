@@ -18,13 +18,11 @@ std::string RejectSummary(const SampleStats& s, std::size_t edges) {
   return out.str();
 }
 
-SelectResult Failure(SelectStatus status, std::string reason, const GeometricScoring& scoring) {
+SelectResult Failure(SelectStatus status, std::string reason, const Step1Counts& counts) {
   SelectResult out;
   out.status = status;
   out.reason = std::move(reason);
-  out.sampled = scoring.stats.drawn;
-  out.valid = scoring.stats.kept;
-  out.scored = scoring.candidates.size();
+  SetCounts(counts, out);
   return out;
 }
 
@@ -86,16 +84,16 @@ void AddPerception(const SelectionScene& scene, const SceneIndex& index, const R
 }
 
 // MAXIMIZE(T, L_q) over the step-2 candidates; ties keep the step-1 order.
-SelectResult Maximize(const std::vector<ScoredCandidate>& best, const GeometricScoring& scoring,
+SelectResult Maximize(const std::vector<ScoredCandidate>& best, const Step1Counts& counts,
                       const SelectOptions& options) {
   const auto winner = std::max_element(
       best.begin(), best.end(),
       [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score < b.score; });
   if (!std::isfinite(winner->score)) {
     return Failure(SelectStatus::kNoValidCandidate,
-                   "no glimpse position of the m best was reached", scoring);
+                   "no glimpse position of the m best was reached", counts);
   }
-  return MakeSelected(*winner, scoring, options);
+  return MakeSelected(*winner, counts, options);
 }
 
 }  // namespace
@@ -126,18 +124,25 @@ void Validate(const SelectOptions& options) {
   if (options.m_best == 0) throw std::invalid_argument("selection: m_best must be >= 1");
 }
 
-SelectStatus Step1Outcome(const SelectionScene& scene, const GeometricScoring& scoring,
+void SetCounts(const Step1Counts& counts, SelectResult& out) {
+  out.sampled = counts.stats.drawn;
+  out.valid = counts.stats.kept;
+  out.scored = counts.scored;
+  out.unscored = counts.unscored;
+}
+
+SelectStatus Step1Outcome(const SelectionScene& scene, const Step1Counts& counts,
                           std::string& reason) {
   if (scene.free_edges.empty()) {
     reason = "no free edge left";
     return SelectStatus::kNoFreeEdge;
   }
-  if (scoring.stats.kept == 0) {
-    reason = "no valid candidate: " + RejectSummary(scoring.stats, scene.free_edges.size());
+  if (counts.stats.kept == 0) {
+    reason = "no valid candidate: " + RejectSummary(counts.stats, scene.free_edges.size());
     return SelectStatus::kNoValidCandidate;
   }
-  if (scoring.candidates.empty()) {
-    reason = "no admissible path to any of " + std::to_string(scoring.stats.kept) +
+  if (counts.scored == 0) {
+    reason = "no admissible path to any of " + std::to_string(counts.stats.kept) +
              " valid candidate(s)";
     return SelectStatus::kNoAdmissiblePath;
   }
@@ -145,13 +150,13 @@ SelectStatus Step1Outcome(const SelectionScene& scene, const GeometricScoring& s
 }
 
 std::vector<ScoredCandidate> TakeWithPaths(const SelectionScene& scene, const RobotContext& robot,
-                                           const SelectOptions& options,
-                                           const std::vector<ScoredCandidate>& ranked,
+                                           const SelectOptions& options, const RankedFn& next,
                                            std::size_t count) {
   std::vector<ScoredCandidate> out;
-  for (const ScoredCandidate& c : ranked) {
-    if (out.size() >= count) break;
-    ScoredCandidate copy = c;
+  while (out.size() < count) {
+    const ScoredCandidate* c = next();
+    if (c == nullptr) break;
+    ScoredCandidate copy = *c;
     if (AttachPath(scene, robot, options.sensor, options.utility, copy)) {
       out.push_back(std::move(copy));
     }
@@ -159,7 +164,7 @@ std::vector<ScoredCandidate> TakeWithPaths(const SelectionScene& scene, const Ro
   return out;
 }
 
-SelectResult MakeSelected(const ScoredCandidate& best, const GeometricScoring& scoring,
+SelectResult MakeSelected(const ScoredCandidate& best, const Step1Counts& counts,
                           const SelectOptions& options) {
   SelectResult out;
   out.status = SelectStatus::kSelected;
@@ -170,11 +175,11 @@ SelectResult MakeSelected(const ScoredCandidate& best, const GeometricScoring& s
   out.free_edge_id = best.closest_edge_id;
   out.sampled_edge_id = best.candidate.edge_id;
   out.path = best.path;
-  out.sampled = scoring.stats.drawn;
-  out.valid = scoring.stats.kept;
-  out.scored = scoring.candidates.size();
+  SetCounts(counts, out);
   std::ostringstream reason;
-  reason << "best of " << out.scored << " scored candidate(s), log T = " << out.log_t;
+  reason << "best of " << out.scored << " scored candidate(s)";
+  if (out.unscored > 0) reason << " (" << out.unscored << " more ranked out by their bound)";
+  reason << ", log T = " << out.log_t;
   out.reason = reason.str();
   return out;
 }
@@ -186,16 +191,16 @@ SelectResult SelectNewPos(const SelectionScene& scene, const RobotContext& robot
     throw std::invalid_argument("selection: glimpse mode needs a glimpse callback");
   }
   const SceneIndex index = BuildSceneIndex(scene.explored, scene.full_edges, scene.safe_region);
-  const GeometricScoring scoring =
-      ScoreGeometric(scene, index, robot, options.sensor, options.sampler, options.utility, rng);
-  std::string reason;
-  const SelectStatus step1 = Step1Outcome(scene, scoring, reason);
-  if (step1 != SelectStatus::kSelected) return Failure(step1, reason, scoring);
+  Step1Ranking ranking(scene, index, robot, options.sensor, options.sampler, options.utility, rng);
   std::vector<ScoredCandidate> best =
-      TakeWithPaths(scene, robot, options, scoring.candidates, options.m_best);
+      TakeWithPaths(scene, robot, options, [&ranking] { return ranking.Next(); }, options.m_best);
+  std::string reason;
+  const SelectStatus step1 = Step1Outcome(scene, ranking.Counts(), reason);
+  if (step1 != SelectStatus::kSelected) return Failure(step1, reason, ranking.Counts());
   if (best.empty()) {
     return Failure(SelectStatus::kNoAdmissiblePath,
-                   "the planner found no admissible path to any scored candidate", scoring);
+                   "the planner found no admissible path to any scored candidate",
+                   ranking.Counts());
   }
   std::stable_sort(best.begin(), best.end(),
                    [](const ScoredCandidate& a, const ScoredCandidate& b) {
@@ -205,7 +210,7 @@ SelectResult SelectNewPos(const SelectionScene& scene, const RobotContext& robot
   std::vector<ScoredCandidate> step1_best = best;
   double glimpse_distance = 0.0;
   AddPerception(scene, index, robot, options, glimpse, best, glimpse_distance);
-  SelectResult out = Maximize(best, scoring, options);
+  SelectResult out = Maximize(best, ranking.Counts(), options);
   out.step1_best = std::move(step1_best);
   out.glimpse_distance_m = glimpse_distance;
   return out;

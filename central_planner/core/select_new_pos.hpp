@@ -69,6 +69,7 @@ struct SelectResult {
   std::size_t sampled = 0;                  // draws
   std::size_t valid = 0;                    // draws that passed RDN_SAMPLE's tests
   std::size_t scored = 0;                   // valid and reachable, scored in step 1
+  std::size_t unscored = 0;                 // valid, never given a path length (Step1Ranking)
   std::vector<ScoredCandidate> step1_best;  // the m best of step 1, with paths, best first
   double glimpse_distance_m = 0.0;          // travelled by glimpses (kGlimpse)
   bool ok() const { return status == SelectStatus::kSelected; }
@@ -81,16 +82,20 @@ SelectResult SelectNewPos(const SelectionScene& scene, const RobotContext& robot
                           const SelectOptions& options, Rng& rng, const GlimpseFn& glimpse = {});
 
 // Building blocks shared with the baseline strategies (strategies.hpp).
-// The reason for an empty step 1, or kSelected when there are candidates to rank.
-SelectStatus Step1Outcome(const SelectionScene& scene, const GeometricScoring& scoring,
+// The reason for an empty step 1, or kSelected when there are candidates to rank; `counts`
+// after the ranking has handed out its first candidate (or found none).
+SelectStatus Step1Outcome(const SelectionScene& scene, const Step1Counts& counts,
                           std::string& reason);
-// The first `count` candidates (in their order) for which AttachPath succeeds.
+// The candidates of a ranking in order, then nullptr (Step1Ranking::Next, or a vector's).
+using RankedFn = std::function<const ScoredCandidate*()>;
+// The first `count` candidates of `next` for which AttachPath succeeds.
 std::vector<ScoredCandidate> TakeWithPaths(const SelectionScene& scene, const RobotContext& robot,
-                                           const SelectOptions& options,
-                                           const std::vector<ScoredCandidate>& ranked,
+                                           const SelectOptions& options, const RankedFn& next,
                                            std::size_t count);
+// Copies the step-1 counts into `out`.
+void SetCounts(const Step1Counts& counts, SelectResult& out);
 // A kSelected result for `best`, with the step-1 counts.
-SelectResult MakeSelected(const ScoredCandidate& best, const GeometricScoring& scoring,
+SelectResult MakeSelected(const ScoredCandidate& best, const Step1Counts& counts,
                           const SelectOptions& options);
 
 }  // namespace fleetmap::planner

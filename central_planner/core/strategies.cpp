@@ -52,13 +52,12 @@ SelectResult SelectBaseline(Strategy strategy, const SelectionScene& scene,
   GeometricScoring scoring =
       ScoreGeometric(scene, index, robot, select.sensor, select.sampler, select.utility, rng);
   std::string reason;
-  const SelectStatus step1 = Step1Outcome(scene, scoring, reason);
+  const SelectStatus step1 = Step1Outcome(scene, scoring.counts, reason);
   if (step1 != SelectStatus::kSelected) {
     SelectResult out;
     out.status = step1;
     out.reason = reason;
-    out.sampled = scoring.stats.drawn;
-    out.valid = scoring.stats.kept;
+    SetCounts(scoring.counts, out);
     return out;
   }
   std::vector<ScoredCandidate> ranked = scoring.candidates;
@@ -66,18 +65,20 @@ SelectResult SelectBaseline(Strategy strategy, const SelectionScene& scene,
   std::stable_sort(
       ranked.begin(), ranked.end(),
       [](const ScoredCandidate& a, const ScoredCandidate& b) { return a.score > b.score; });
-  std::vector<ScoredCandidate> best = TakeWithPaths(scene, robot, select, ranked, 1);
+  std::size_t next = 0;
+  const RankedFn in_order = [&ranked, &next]() -> const ScoredCandidate* {
+    return next < ranked.size() ? &ranked[next++] : nullptr;
+  };
+  std::vector<ScoredCandidate> best = TakeWithPaths(scene, robot, select, in_order, 1);
   if (best.empty()) {
     SelectResult out;
     out.status = SelectStatus::kNoAdmissiblePath;
     out.reason = "the planner found no admissible path to any scored candidate";
-    out.sampled = scoring.stats.drawn;
-    out.valid = scoring.stats.kept;
-    out.scored = scoring.candidates.size();
+    SetCounts(scoring.counts, out);
     return out;
   }
   ScoreBaseline(strategy, scene, options, best);  // with the planned path's length
-  return MakeSelected(best.front(), scoring, select);
+  return MakeSelected(best.front(), scoring.counts, select);
 }
 
 }  // namespace

@@ -210,20 +210,37 @@ void VisibilityGraphPlanner::BuildBuckets() {
   }
 }
 
-std::vector<double> VisibilityGraphPlanner::PathLengths(const Vec2& from,
-                                                        const std::vector<Vec2>& goals) const {
-  std::vector<double> lengths(goals.size(), kInf);
-  if (!index_.Contains(from)) return lengths;
-  std::vector<double> dist;
-  std::vector<std::size_t> parent;
-  Search(VisibleNodes(from), nullptr, {}, dist, parent);
-  GoalScratch scratch;
-  scratch.bucket_min_dist.assign(buckets_.size(), kInf);
-  for (std::size_t b = 0; b < buckets_.size(); ++b)
-    for (std::size_t k = buckets_[b].begin; k < buckets_[b].end; ++k)
-      scratch.bucket_min_dist[b] = std::min(scratch.bucket_min_dist[b], dist[bucket_nodes_[k]]);
-  for (std::size_t g = 0; g < goals.size(); ++g) lengths[g] = GoalLength(from, goals[g], dist, scratch);
-  return lengths;
+// The search distances from one start and GoalLength's scratch, kept across the goals.
+class VisibilityGraphPlanner::Lengths final : public PathLengthQuery {
+ public:
+  Lengths(const VisibilityGraphPlanner& graph, const Vec2& from)
+      : graph_(graph), from_(from), start_inside_(graph.index_.Contains(from)) {
+    if (!start_inside_) return;
+    std::vector<std::size_t> parent;
+    graph.Search(graph.VisibleNodes(from), nullptr, {}, dist_, parent);
+    scratch_.bucket_min_dist.assign(graph.buckets_.size(), kInf);
+    for (std::size_t b = 0; b < graph.buckets_.size(); ++b) {
+      const Bucket& bucket = graph.buckets_[b];
+      for (std::size_t k = bucket.begin; k < bucket.end; ++k)
+        scratch_.bucket_min_dist[b] =
+            std::min(scratch_.bucket_min_dist[b], dist_[graph.bucket_nodes_[k]]);
+    }
+  }
+
+  double Length(const Vec2& goal) override {
+    return start_inside_ ? graph_.GoalLength(from_, goal, dist_, scratch_) : kInf;
+  }
+
+ private:
+  const VisibilityGraphPlanner& graph_;
+  Vec2 from_;
+  bool start_inside_;
+  std::vector<double> dist_;
+  GoalScratch scratch_;
+};
+
+std::unique_ptr<PathLengthQuery> VisibilityGraphPlanner::LengthsFrom(const Vec2& from) const {
+  return std::make_unique<Lengths>(*this, from);
 }
 
 double VisibilityGraphPlanner::GoalLength(const Vec2& from, const Vec2& goal,

@@ -6,6 +6,7 @@
 // and holes, and the edges the mutually visible, bitangent node pairs. Queries link start and
 // goal to the nodes they see and run A* (ShortestPath) or one Dijkstra (PathLengths).
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,8 +39,8 @@ class VisibilityGraphPlanner final : public PathPlanner {
                                   VisibilityGraphMemory* memory = nullptr);
 
   PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const override;
-  std::vector<double> PathLengths(const geometry::Vec2& from,
-                                  const std::vector<geometry::Vec2>& goals) const override;
+  // One Dijkstra from `from` over the graph, then each goal's length from the search distances.
+  std::unique_ptr<PathLengthQuery> LengthsFrom(const geometry::Vec2& from) const override;
   std::string Name() const override { return "visibility_graph"; }
 
   std::size_t NodeCount() const { return nodes_.size(); }
@@ -51,14 +52,15 @@ class VisibilityGraphPlanner final : public PathPlanner {
  private:
   using Node = GraphNode;
   using Link = std::pair<std::size_t, double>;  // node index, length
-  // Nodes grouped by a coarse grid, so that PathLengths can bound the candidate keys of a whole
+  // Nodes grouped by a coarse grid, so that GoalLength can bound the candidate keys of a whole
   // group from its box and skip groups that cannot hold a goal's last corner.
   struct Bucket {
     geometry::Box2 box;                 // tight box of the bucket's nodes
     std::size_t begin = 0, end = 0;     // range in bucket_nodes_
   };
   using Keyed = std::pair<double, std::size_t>;  // lower bound or exact key, index
-  // Per-call scratch of PathLengths, reused across goals.
+  class Lengths;  // LengthsFrom's query
+  // Per-query scratch of GoalLength, reused across goals.
   struct GoalScratch {
     std::vector<double> bucket_min_dist;  // smallest search distance of each bucket's nodes
     std::vector<Keyed> buckets, nodes;    // min-heaps

@@ -30,7 +30,7 @@ TEST(SelectNewPosTest, PicksTheObviouslyBestFreeEdge) {
   EXPECT_EQ(r.sampled_edge_id, 2u);  // the right end, 3 m away, not the left one 7 m away
   EXPECT_EQ(r.free_edge_id, 2u);
   EXPECT_GT(r.pose.x, 7.0);
-  EXPECT_EQ(data.planner->length_calls, 1);  // step 1 asks for all path lengths at once
+  EXPECT_EQ(data.planner->length_queries, 1);  // step 1 asks for path lengths from one start
   ASSERT_GE(r.path.size(), 2u);
   EXPECT_TRUE(r.path.front().isApprox(robot.pose.Translation()));
   EXPECT_TRUE(r.path.back().isApprox(r.pose.Translation()));

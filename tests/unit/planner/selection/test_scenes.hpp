@@ -18,11 +18,14 @@ inline geometry::Ring Rect(double x0, double y0, double x1, double y1) {
 }
 
 // Straight-line paths inside one region (both ends inside, no proper crossing of its
-// boundary); infinity otherwise. `reachable` false makes every goal unreachable.
+// boundary); infinity otherwise. `reachable` false makes every goal unreachable. With
+// `detour` > 0 a path's length is its straight line times 1 + detour * h(goal), h a fixed
+// pseudo-random value in [0, 1) of the goal, as if it had to go round something.
 class StraightLinePlanner : public PathPlanner {
  public:
-  explicit StraightLinePlanner(geometry::MultiPolygon region, bool reachable = true)
-      : region_(std::move(region)), reachable_(reachable) {}
+  explicit StraightLinePlanner(geometry::MultiPolygon region, bool reachable = true,
+                               double detour = 0.0)
+      : region_(std::move(region)), reachable_(reachable), detour_(detour) {}
 
   PathResult ShortestPath(const geometry::Vec2& from, const geometry::Vec2& to) const override {
     ++path_calls;
@@ -43,29 +46,42 @@ class StraightLinePlanner : public PathPlanner {
     }
     out.status = PathStatus::kFound;
     out.waypoints = {from, to};
-    out.length_m = (to - from).norm();
+    const double h = std::sin(12.9898 * to.x() + 78.233 * to.y()) * 43758.5453;
+    out.length_m = (to - from).norm() * (1.0 + detour_ * (h - std::floor(h)));
     return out;
   }
 
-  std::vector<double> PathLengths(const geometry::Vec2& from,
-                                  const std::vector<geometry::Vec2>& goals) const override {
-    ++length_calls;
-    std::vector<double> out;
-    for (const geometry::Vec2& g : goals) {
-      const PathResult r = ShortestPath(from, g);
-      out.push_back(r.ok() ? r.length_m : std::numeric_limits<double>::infinity());
+  // Counts the queries and the goals asked, then answers by ShortestPath.
+  class CountingLengths final : public PathLengthQuery {
+   public:
+    CountingLengths(const StraightLinePlanner& planner, const geometry::Vec2& from)
+        : planner_(planner), from_(from) {}
+    double Length(const geometry::Vec2& goal) override {
+      ++planner_.length_goals;
+      const PathResult r = planner_.ShortestPath(from_, goal);
+      return r.ok() ? r.length_m : std::numeric_limits<double>::infinity();
     }
-    return out;
+
+   private:
+    const StraightLinePlanner& planner_;
+    geometry::Vec2 from_;
+  };
+
+  std::unique_ptr<PathLengthQuery> LengthsFrom(const geometry::Vec2& from) const override {
+    ++length_queries;
+    return std::make_unique<CountingLengths>(*this, from);
   }
 
   std::string Name() const override { return "straight_line_fake"; }
 
   mutable int path_calls = 0;
-  mutable int length_calls = 0;
+  mutable int length_queries = 0;  // LengthsFrom calls
+  mutable int length_goals = 0;    // goals asked of them
 
  private:
   geometry::MultiPolygon region_;
   bool reachable_;
+  double detour_;
 };
 
 // Everything a SelectionScene refers to, kept alive together.
@@ -87,7 +103,7 @@ struct SceneData {
 // The corridor [0, length] x [0, width]: bottom and top walls FULL, both ends FREE (left end
 // id 1, right end id 2); safe region eroded by `erosion` (a rectangle, exact for a box).
 inline SceneData Corridor(double length = 10.0, double width = 4.0, double erosion = 0.3,
-                          bool reachable = true) {
+                          bool reachable = true, double detour = 0.0) {
   SceneData d;
   d.explored = {geometry::Polygon{Rect(0, 0, length, width), {}}};
   using geometry::EdgeKind;
@@ -107,7 +123,7 @@ inline SceneData Corridor(double length = 10.0, double width = 4.0, double erosi
   d.full_edges = {{{0, 0}, {length, 0}}, {{length, width}, {0, width}}};
   d.safe_region = {
       geometry::Polygon{Rect(erosion, erosion, length - erosion, width - erosion), {}}};
-  d.planner = std::make_unique<StraightLinePlanner>(d.safe_region, reachable);
+  d.planner = std::make_unique<StraightLinePlanner>(d.safe_region, reachable, detour);
   return d;
 }
 
