@@ -12,6 +12,10 @@
 
 #include "shared/geometry/polygon.hpp"
 
+namespace fleetmap::geometry {
+class ErosionTiles;
+}  // namespace fleetmap::geometry
+
 namespace fleetmap::planner {
 
 struct SafeRegionOptions {
@@ -19,9 +23,12 @@ struct SafeRegionOptions {
   double margin_m = 0.05;  // extra clearance beyond the radius (tested in the unit tests)
 };
 
-// C_r-(explored): erosion by radius + margin (Clipper, round joins).
+// C_r-(explored): erosion by radius + margin (Clipper, round joins), tile by tile
+// (geometry/tiled_erosion.hpp), reusing and updating `tiles` when given (the same region,
+// faster when the map changed only in places).
 geometry::MultiPolygon ComputeSafeRegion(const geometry::MultiPolygon& explored,
-                                         const SafeRegionOptions& options);
+                                         const SafeRegionOptions& options,
+                                         geometry::ErosionTiles* tiles = nullptr);
 
 // True when the whole segment lies in the region (boundary contact allowed; running along a
 // boundary edge handled explicitly).

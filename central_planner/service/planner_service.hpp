@@ -19,7 +19,6 @@
 #include <string>
 #include <vector>
 
-#include "central_planner/core/visibility_graph_memory.hpp"
 #include "central_planner/service/journal_event.hpp"
 #include "shared/common/rng.hpp"
 #include "shared/exploration/decision_context.hpp"
@@ -224,7 +223,7 @@ class PlannerService {
   exploration::ExplorationMap map_;
   exploration::UnexploredEdges unexplored_;
   Rng rng_;
-  planner::VisibilityGraphMemory graph_memory_;  // the graph of the last decision's C_r-
+  exploration::DecisionMemory decision_memory_;  // C_r-'s tiles and graph, last decision
   std::map<std::uint32_t, FleetRobot> robots_;
   std::optional<Move> move_;
   std::uint32_t last_mover_ = 0;

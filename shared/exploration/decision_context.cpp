@@ -6,13 +6,14 @@
 namespace fleetmap::exploration {
 
 void BuildDecisionContext(const map::UnionMap& map, const planner::SafeRegionOptions& safe,
-                          DecisionContext& context,
-                          planner::VisibilityGraphMemory* graph_memory) {
-  context.safe_region = planner::ComputeSafeRegion(map.Explored(), safe);
+                          DecisionContext& context, DecisionMemory* memory) {
+  context.safe_region = planner::ComputeSafeRegion(map.Explored(), safe,
+                                                   memory != nullptr ? &memory->erosion : nullptr);
   context.full_edges = map.FullEdges();
   context.planner.reset();
   if (!context.safe_region.empty())
-    context.planner = planner::MakePathPlanner(context.safe_region, {}, graph_memory);
+    context.planner = planner::MakePathPlanner(context.safe_region, {},
+                                               memory != nullptr ? &memory->graph : nullptr);
 }
 
 planner::SelectionScene MakeScene(const map::UnionMap& map,

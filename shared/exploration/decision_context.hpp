@@ -10,6 +10,8 @@
 
 #include "central_planner/core/path_planner.hpp"
 #include "central_planner/core/selection_scene.hpp"
+#include "central_planner/core/visibility_graph_memory.hpp"
+#include "shared/geometry/tiled_erosion.hpp"
 #include "shared/map/union_map.hpp"
 
 namespace fleetmap::exploration {
@@ -20,12 +22,17 @@ struct DecisionContext {
   std::unique_ptr<planner::PathPlanner> planner;  // null when the safe region is empty
 };
 
+// What a caller's last decision leaves for its next: the tiles of C_r- and the visibility
+// graph on it. Each gives what building afresh gives, faster when the map changed in places.
+struct DecisionMemory {
+  geometry::ErosionTiles erosion;
+  planner::VisibilityGraphMemory graph;
+};
+
 // C_r- of `map` (erosion by radius + margin), its full edges and, when C_r- is not empty, the
-// visibility-graph path planner on it, built from `graph_memory` when given (the graph of the
-// caller's last decision; the same planner, faster).
+// visibility-graph path planner on it, both from `memory` when given (then updated).
 void BuildDecisionContext(const map::UnionMap& map, const planner::SafeRegionOptions& safe,
-                          DecisionContext& context,
-                          planner::VisibilityGraphMemory* graph_memory = nullptr);
+                          DecisionContext& context, DecisionMemory* memory = nullptr);
 
 // The anchor for a robot at `here`: `here` itself when it lies in the safe region, else the
 // closest point of the safe region, moved 1 mm inward, when it is at most max_escape_m away

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "central_planner/core/selection_index.hpp"
-#include "central_planner/core/visibility_graph_memory.hpp"
+#include "shared/exploration/decision_context.hpp"
 #include "shared/exploration/exploration_map.hpp"
 #include "shared/exploration/exploration_options.hpp"
 #include "shared/exploration/match_audit.hpp"
@@ -128,7 +128,7 @@ class ExplorationRun {
   std::unique_ptr<RobotBelief> belief_;
   ExplorationMap map_;
   Rng planner_rng_;
-  planner::VisibilityGraphMemory graph_memory_;  // the graph of the last decision's C_r-
+  DecisionMemory decision_memory_;  // C_r-'s tiles and graph from the last decision
   Outcome outcome_ = Outcome::kRunning;
   std::string reason_;
   std::vector<StepRecord> steps_;

@@ -1,22 +1,15 @@
 #include "shared/geometry/polygon_ops.hpp"
 
+#include "shared/geometry/clipper_detail.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <polyclipping/clipper.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-namespace fleetmap::geometry {
-
-namespace {
-
-namespace cl = ClipperLib;
-
-// Positive winding: with outers turned counter-clockwise and holes clockwise, a point is in
-// the set when more outers than holes surround it; a hole poking out of its outer stays empty.
-constexpr cl::PolyFillType kFill = cl::pftPositive;
+namespace fleetmap::geometry::clipper_detail {
 
 cl::cInt ToGrid(double v) {
   if (!std::isfinite(v)) throw std::invalid_argument("polygon_ops: non-finite coordinate");
@@ -40,7 +33,7 @@ cl::Path ToPath(const Ring& ring) {
 
 // Appends the ring unless it has no area; oriented counter-clockwise when `ccw`, clockwise
 // when not, or kept as given when `keep`.
-void AppendRing(const Ring& ring, bool ccw, cl::Paths& out, bool keep = false) {
+void AppendRing(const Ring& ring, bool ccw, cl::Paths& out, bool keep) {
   cl::Path path = ToPath(ring);
   if (path.size() < 3 || cl::Area(path) == 0.0) return;
   if (!keep && cl::Orientation(path) != ccw) cl::ReversePath(path);
@@ -65,6 +58,8 @@ Ring ToRing(const cl::Path& path, bool ccw) {
   if (ring.size() >= 3 && (SignedArea(ring) > 0.0) != ccw) std::reverse(ring.begin(), ring.end());
   return ring;
 }
+
+namespace {
 
 // Splits a closed path at every vertex it visits twice into loops that visit none twice
 // (a pinched ring becomes two rings touching at the pinch); loops without area are dropped.
@@ -134,6 +129,8 @@ void AddOuter(const cl::PolyNode& node, MultiPolygon& out) {
   AddPolygons(node.Contour, holes, out);
 }
 
+}  // namespace
+
 MultiPolygon FromPolyTree(const cl::PolyTree& tree) {
   MultiPolygon out;
   for (const cl::PolyNode* node : tree.Childs) AddOuter(*node, out);
@@ -156,7 +153,11 @@ MultiPolygon Execute(cl::ClipType type, const cl::Paths& subject, const cl::Path
   return FromPolyTree(tree);
 }
 
-}  // namespace
+}  // namespace fleetmap::geometry::clipper_detail
+
+namespace fleetmap::geometry {
+
+using namespace clipper_detail;  // NOLINT: this file is the detail's home
 
 MultiPolygon Union(const MultiPolygon& polygons) {
   return Execute(cl::ctUnion, ToPaths(polygons), {});
