@@ -29,6 +29,10 @@ cl::Paths ToPaths(const MultiPolygon& polygons);
 Ring ToRing(const cl::Path& path, bool ccw);
 // Polygons with strictly simple rings from a Clipper tree.
 MultiPolygon FromPolyTree(const cl::PolyTree& tree);
+// Polygons with strictly simple rings from rings that cross neither themselves nor each other
+// (outers counter-clockwise, holes clockwise, in any order; a ring may touch itself at a
+// vertex): each hole goes to the smallest outer around it.
+MultiPolygon FromRings(const cl::Paths& rings);
 // subject `type` clip with the positive fill rule, as valid polygons; throws
 // std::invalid_argument when Clipper fails.
 MultiPolygon Execute(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip);

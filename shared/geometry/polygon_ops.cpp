@@ -91,14 +91,9 @@ bool Inside(const cl::Path& inner, const cl::Path& outer) {
   return false;
 }
 
-// One PolyTree outer with its holes as Polygons with strictly simple rings: Clipper's fast
-// (not strictly simple) mode may return rings that touch themselves; their loops are sorted
-// into outers (counter-clockwise) and holes (clockwise), each hole going to the smallest
-// outer around it. (Clipper's own StrictlySimple took 5 s and more on the Willow map.)
-void AddPolygons(const cl::Path& outer, const cl::Paths& holes, MultiPolygon& out) {
-  cl::Paths loops;
-  SplitAtRepeats(outer, loops);
-  for (const cl::Path& h : holes) SplitAtRepeats(h, loops);
+// Loops that visit no vertex twice, as Polygons: sorted into outers (counter-clockwise) and
+// holes (clockwise), each hole going to the smallest outer around it.
+void AddLoops(cl::Paths loops, MultiPolygon& out) {
   cl::Paths outers, inners;
   for (cl::Path& loop : loops) (cl::Orientation(loop) ? outers : inners).push_back(std::move(loop));
   if (outers.empty()) return;
@@ -118,6 +113,16 @@ void AddPolygons(const cl::Path& outer, const cl::Paths& holes, MultiPolygon& ou
   }
 }
 
+// One PolyTree outer with its holes as Polygons with strictly simple rings: Clipper's fast
+// (not strictly simple) mode may return rings that touch themselves; they are split into
+// loops first. (Clipper's own StrictlySimple took 5 s and more on the Willow map.)
+void AddPolygons(const cl::Path& outer, const cl::Paths& holes, MultiPolygon& out) {
+  cl::Paths loops;
+  SplitAtRepeats(outer, loops);
+  for (const cl::Path& h : holes) SplitAtRepeats(h, loops);
+  AddLoops(std::move(loops), out);
+}
+
 // Every outer node of a PolyTree gives polygons; its children are its holes, whose own
 // children are outers again (islands inside holes).
 void AddOuter(const cl::PolyNode& node, MultiPolygon& out) {
@@ -134,6 +139,14 @@ void AddOuter(const cl::PolyNode& node, MultiPolygon& out) {
 MultiPolygon FromPolyTree(const cl::PolyTree& tree) {
   MultiPolygon out;
   for (const cl::PolyNode* node : tree.Childs) AddOuter(*node, out);
+  return out;
+}
+
+MultiPolygon FromRings(const cl::Paths& rings) {
+  cl::Paths loops;
+  for (const cl::Path& ring : rings) SplitAtRepeats(ring, loops);
+  MultiPolygon out;
+  AddLoops(std::move(loops), out);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -173,6 +174,112 @@ void RemoveSeams(cl::Path& path, cl::cInt tile) {
   path = std::move(kept);
 }
 
+cl::cInt Mod(cl::cInt a, cl::cInt b) { return a - FloorDiv(a, b) * b; }
+
+using Point = std::pair<cl::cInt, cl::cInt>;
+using LineId = std::pair<int, cl::cInt>;  // (0: the vertical x = c, 1: the horizontal y = c)
+
+struct PointHash {
+  std::size_t operator()(const Point& p) const {
+    return std::hash<cl::cInt>()(p.first) * 1000003u ^ std::hash<cl::cInt>()(p.second);
+  }
+};
+
+// The edges of tile-line intervals that the parts on the two sides do not share: on each
+// line, every edge is cut at every end point on it, and opposite copies of an interval cancel.
+void AddUnsharedLineEdges(const std::map<LineId, std::vector<Point>>& on_lines,
+                          std::vector<std::pair<Point, Point>>& edges) {
+  for (const auto& [line, spans] : on_lines) {
+    std::vector<cl::cInt> cuts;
+    for (const auto& [from, to] : spans) cuts.push_back(from), cuts.push_back(to);
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    const auto at = [&cuts](cl::cInt v) {
+      return static_cast<std::size_t>(std::lower_bound(cuts.begin(), cuts.end(), v) - cuts.begin());
+    };
+    std::vector<int> step(cuts.size(), 0);  // running sum: copies forward minus backward
+    for (const auto& [from, to] : spans) ++step[at(from)], --step[at(to)];
+    const auto point = [&line](cl::cInt v) {
+      return line.first == 0 ? Point{line.second, v} : Point{v, line.second};
+    };
+    int net = 0;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      net += step[k];
+      for (int n = 0; n < std::abs(net); ++n) {
+        const Point lo = point(cuts[k]), hi = point(cuts[k + 1]);
+        edges.emplace_back(net > 0 ? lo : hi, net > 0 ? hi : lo);
+      }
+    }
+  }
+}
+
+// Walks the directed edges into closed rings; false when some chain does not close (parts
+// that disagree along a tile line), for the caller to fall back to Clipper's union.
+bool LinkRings(const std::vector<std::pair<Point, Point>>& edges, cl::Paths& rings) {
+  std::unordered_map<Point, std::vector<std::size_t>, PointHash> leaving;
+  for (std::size_t k = edges.size(); k-- > 0;) leaving[edges[k].first].push_back(k);
+  std::vector<bool> used(edges.size(), false);
+  for (std::size_t first = 0; first < edges.size(); ++first) {
+    if (used[first]) continue;
+    cl::Path ring;
+    std::size_t k = first;
+    while (true) {
+      used[k] = true;
+      ring.emplace_back(edges[k].first.first, edges[k].first.second);
+      const Point end = edges[k].second;
+      if (end == edges[first].first) break;
+      std::vector<std::size_t>& next = leaving[end];
+      while (!next.empty() && used[next.back()]) next.pop_back();
+      if (next.empty()) return false;
+      k = next.back();
+    }
+    rings.push_back(std::move(ring));
+  }
+  return true;
+}
+
+// The boundary of the union of parts whose interiors are disjoint (one per tile or run of
+// tiles): edges along tile lines cancel where two parts meet, the others link into rings.
+bool Stitch(const cl::Paths& parts, cl::cInt tile, cl::Paths& rings) {
+  std::vector<std::pair<Point, Point>> edges;
+  std::map<LineId, std::vector<Point>> on_lines;  // (from, to) along the line
+  for (const cl::Path& ring : parts)
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const cl::IntPoint& a = ring[k];
+      const cl::IntPoint& b = ring[(k + 1) % ring.size()];
+      if (a == b) continue;
+      if (a.X == b.X && Mod(a.X, tile) == 0) {
+        on_lines[{0, a.X}].emplace_back(a.Y, b.Y);
+      } else if (a.Y == b.Y && Mod(a.Y, tile) == 0) {
+        on_lines[{1, a.Y}].emplace_back(a.X, b.X);
+      } else {
+        edges.emplace_back(Point{a.X, a.Y}, Point{b.X, b.Y});
+      }
+    }
+  AddUnsharedLineEdges(on_lines, edges);
+  return LinkRings(edges, rings);
+}
+
+// Every ring starting at its smallest vertex, holes and polygons in the order of theirs, so
+// that the region is the same sequence of vertices however its parts were stitched.
+void Canonicalise(MultiPolygon& polygons) {
+  const auto less = [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  };
+  const auto rotate = [&less](Ring& ring) {
+    std::rotate(ring.begin(), std::min_element(ring.begin(), ring.end(), less), ring.end());
+  };
+  for (Polygon& p : polygons) {
+    rotate(p.outer);
+    for (Ring& h : p.holes) rotate(h);
+    std::sort(p.holes.begin(), p.holes.end(),
+              [&less](const Ring& a, const Ring& b) { return less(a.front(), b.front()); });
+  }
+  std::sort(polygons.begin(), polygons.end(), [&less](const Polygon& a, const Polygon& b) {
+    return less(a.outer.front(), b.outer.front());
+  });
+}
+
 }  // namespace
 
 struct ErosionTiles::Impl {
@@ -181,6 +288,7 @@ struct ErosionTiles::Impl {
   EdgeSet edges;                        // the boundary of the last call's polygons
   std::map<TileId, cl::Paths> parts;    // the last call's boundary tiles and their parts
   std::size_t boundary_tiles = 0, recomputed = 0;
+  bool last_stitched = false;
 
   void Forget() {
     distance_m = -1.0;
@@ -274,16 +382,16 @@ MultiPolygon ErosionTiles::Impl::Erode(const MultiPolygon& polygons, double d,
   edges = std::move(now);
   boundary_tiles = boundary.size();
   if (pieces.empty()) return {};
-  // The parts touch along the tile lines; a union straight into a tree is slower there (each
-  // split of an output ring searches the others), so merge into paths first.
-  cl::Paths merged = Run(cl::ctUnion, pieces, {});
-  for (cl::Path& path : merged) RemoveSeams(path, grid.tile);
-  cl::Clipper clipper;
-  clipper.AddPaths(merged, cl::ptSubject, true);
-  cl::PolyTree tree;
-  if (!clipper.Execute(cl::ctUnion, tree, kFill, kFill))
-    throw std::invalid_argument("ErodeTiled: Clipper failed");
-  return FromPolyTree(tree);
+  // The parts meet along tile lines: stitched there (Clipper's union of so many touching
+  // parts took 6.5 ms of 13 on a 5000-vertex KTH map), else merged by Clipper.
+  cl::Paths rings;
+  const bool stitched = Stitch(pieces, grid.tile, rings);
+  last_stitched = stitched;
+  if (!stitched) rings = Run(cl::ctUnion, pieces, {});
+  for (cl::Path& ring : rings) RemoveSeams(ring, grid.tile);
+  MultiPolygon out = stitched ? FromRings(rings) : Execute(cl::ctUnion, rings, {});
+  Canonicalise(out);
+  return out;
 }
 
 ErosionTiles::ErosionTiles() : impl_(std::make_unique<Impl>()) {}
@@ -303,6 +411,7 @@ MultiPolygon ErosionTiles::Erode(const MultiPolygon& polygons, double distance_m
 
 std::size_t ErosionTiles::LastBoundaryTiles() const { return impl_->boundary_tiles; }
 std::size_t ErosionTiles::LastRecomputedTiles() const { return impl_->recomputed; }
+bool ErosionTiles::LastStitched() const { return impl_->last_stitched; }
 
 MultiPolygon ErodeTiled(const MultiPolygon& polygons, double distance_m,
                         const ErosionOptions& options) {

@@ -4,7 +4,7 @@
 // update as the map grows. Whether a point is at least d inside depends only on the polygon
 // within d of it, so a tile's part of the erosion is the erosion of the polygon clipped to the
 // tile grown by more than d (Sutherland and Hodgman 1974, ring by ring), cut back to the tile;
-// one union merges the parts. Clipper's offset grows faster than the input: on a KTH floor map
+// the parts are stitched along the tile lines into one region. Clipper's offset grows faster than the input: on a KTH floor map
 // of 2140 vertices it took 10-12 ms in one piece and 6 ms summed over 8 m tiles
 // (docs/benchmark.md, "Erosion tile by tile"). An ErosionTiles keeps every tile's part and recomputes only the tiles
 // whose grown square meets a boundary edge that was added or removed since its last call; the
@@ -41,6 +41,9 @@ class ErosionTiles {
   // recomputed rather than reused (for tests and benchmarks).
   std::size_t LastBoundaryTiles() const;
   std::size_t LastRecomputedTiles() const;
+  // Whether the last call's parts were stitched along the tile lines (the fast way) rather
+  // than merged by Clipper's union (when stitching finds a chain that does not close).
+  bool LastStitched() const;
 
  private:
   struct Impl;

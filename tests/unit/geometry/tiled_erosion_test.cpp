@@ -1,6 +1,7 @@
 // ErosionTiles / ErodeTiled (shared/geometry/tiled_erosion.hpp): the erosion tile by tile
 // must be Offset's region (up to the grid's rounding), keep no seams where it crosses a tile
-// line, and give with kept tiles exactly what a fresh erosion gives, whatever changed.
+// line, and give with kept tiles exactly what a fresh erosion gives (vertex for vertex, in the
+// same order), whatever changed.
 #include "shared/geometry/tiled_erosion.hpp"
 
 #include <gtest/gtest.h>
@@ -76,7 +77,9 @@ TEST(TiledErosionTest, IsOffsetsRegionWithoutSeams) {
   for (const double tile : {12.0, 5.0, 2.0}) {
     ErosionOptions options;
     options.tile_m = tile;
-    const MultiPolygon tiled = ErodeTiled(floor, kRadius, options);
+    ErosionTiles tiles;
+    const MultiPolygon tiled = tiles.Erode(floor, kRadius, options);
+    EXPECT_TRUE(tiles.LastStitched()) << tile;
     EXPECT_EQ(tiled.size(), offset.size()) << tile;
     EXPECT_NEAR(Area(tiled), Area(offset), 1e-4) << tile;
     EXPECT_LT(SymmetricDifference(tiled, offset), 1e-3) << tile;
@@ -100,6 +103,7 @@ TEST(TiledErosionTest, RandomScenesMatchOffset) {
     const MultiPolygon m = Union(parts);
     const MultiPolygon offset = Offset(m, -kRadius);
     const MultiPolygon tiled = ErodeTiled(m, kRadius);
+    EXPECT_EQ(tiled.size(), offset.size()) << scene;
     EXPECT_NEAR(Area(tiled), Area(offset), 1e-4) << scene;
     EXPECT_LT(SymmetricDifference(tiled, offset), 1e-3) << scene;
   }
@@ -124,9 +128,13 @@ TEST(TiledErosionTest, KeptTilesGiveTheFreshRegionWhateverChanged) {
       map = Union(map, {Disc(at, 6.0, 48)});
     }
     const MultiPolygon warm = tiles.Erode(map, kRadius);
+    EXPECT_TRUE(tiles.LastStitched()) << "step " << k;
     const MultiPolygon fresh = ErodeTiled(map, kRadius);
-    ASSERT_EQ(SortedVertices(warm), SortedVertices(fresh)) << "step " << k;
     ASSERT_EQ(warm.size(), fresh.size()) << "step " << k;
+    for (std::size_t i = 0; i < warm.size(); ++i) {
+      ASSERT_EQ(warm[i].outer, fresh[i].outer) << "step " << k;
+      ASSERT_EQ(warm[i].holes, fresh[i].holes) << "step " << k;
+    }
     reused += tiles.LastBoundaryTiles() - tiles.LastRecomputedTiles();
     if (k > 0 && k != 30) {
       EXPECT_LT(tiles.LastRecomputedTiles(), tiles.LastBoundaryTiles()) << k;
