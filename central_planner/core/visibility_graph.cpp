@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "shared/geometry/polygon_ops.hpp"
+#include "shared/geometry/tiled_erosion.hpp"
 
 namespace fleetmap::planner {
 
@@ -52,7 +53,9 @@ VisibilityGraphPlanner::VisibilityGraphPlanner(const geometry::MultiPolygon& saf
     throw std::invalid_argument("VisibilityGraphPlanner: negative simplify_tolerance_m");
   const double tol = options.simplify_tolerance_m;
   if (VertexCount(safe_region) > options.simplify_above_vertices && tol > 0.0) {
-    CollectNodes(geometry::Offset(geometry::SimplifyPolygons(safe_region, tol), -tol));
+    const geometry::MultiPolygon simple = geometry::SimplifyRings(safe_region, tol);
+    CollectNodes(memory != nullptr ? memory->NodeSourceTiles().Erode(simple, tol)
+                                   : geometry::ErodeTiled(simple, tol));
   } else {
     CollectNodes(safe_region);
   }

@@ -138,6 +138,7 @@ struct VisibilityGraphMemory::Impl {
     std::vector<Pair> blocked;  // pairs whose segment properly crosses it
   };
 
+  geometry::ErosionTiles node_source;  // not reset by a failed update: it checks itself
   std::unordered_map<NodeKey, std::uint32_t, KeyHash<6>> node_ids;
   std::vector<NodeRecord> node_records;
   std::unordered_map<EdgeKey, std::uint32_t, KeyHash<4>> edge_ids;
@@ -329,6 +330,8 @@ VisibilityGraphMemory::~VisibilityGraphMemory() = default;
 const VisibilityGraphMemory::Stats& VisibilityGraphMemory::LastStats() const {
   return impl_->stats;
 }
+
+geometry::ErosionTiles& VisibilityGraphMemory::NodeSourceTiles() { return impl_->node_source; }
 
 NodePairs VisibilityGraphMemory::Update(const std::vector<GraphNode>& nodes,
                                         const geometry::MultiPolygon& region,

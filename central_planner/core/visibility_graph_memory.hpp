@@ -20,6 +20,7 @@
 
 #include "central_planner/core/segment_inside.hpp"
 #include "shared/geometry/polygon.hpp"
+#include "shared/geometry/tiled_erosion.hpp"
 
 namespace fleetmap::planner {
 
@@ -71,6 +72,9 @@ class VisibilityGraphMemory {
   NodePairs Update(const std::vector<GraphNode>& nodes, const geometry::MultiPolygon& region,
                    const RegionIndex& index);
   const Stats& LastStats() const;
+  // The tiles of the simplified inner copy that large regions take their nodes from
+  // (VisibilityGraphOptions::simplify_above_vertices), kept for the next region's.
+  geometry::ErosionTiles& NodeSourceTiles();
 
  private:
   struct Impl;

@@ -214,7 +214,11 @@ MultiPolygon FromOrientedRings(const std::vector<Ring>& rings) {
 }
 
 MultiPolygon SimplifyPolygons(const MultiPolygon& polygons, double tolerance_m) {
-  if (!(tolerance_m >= 0.0)) throw std::invalid_argument("SimplifyPolygons: bad tolerance");
+  return Union(SimplifyRings(polygons, tolerance_m));
+}
+
+MultiPolygon SimplifyRings(const MultiPolygon& polygons, double tolerance_m) {
+  if (!(tolerance_m >= 0.0)) throw std::invalid_argument("SimplifyRings: bad tolerance");
   const auto simplify = [tolerance_m](const Ring& ring) {
     Ring simple = SimplifyRing(ring, tolerance_m);
     return simple.size() >= 3 && IsSimple(simple) ? simple : ring;
@@ -227,7 +231,7 @@ MultiPolygon SimplifyPolygons(const MultiPolygon& polygons, double tolerance_m) 
     for (const Ring& hole : polygon.holes) p.holes.push_back(simplify(hole));
     out.push_back(std::move(p));
   }
-  return Union(out);
+  return out;
 }
 
 }  // namespace fleetmap::geometry

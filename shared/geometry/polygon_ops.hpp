@@ -49,5 +49,8 @@ MultiPolygon FromOrientedRings(const std::vector<Ring>& rings);
 // where its simplified version would not be simple or would vanish, followed by a union so the
 // result is valid again. Used to straighten the staircase outlines of occupancy grids.
 MultiPolygon SimplifyPolygons(const MultiPolygon& polygons, double tolerance_m);
+// The same simplification ring by ring, without the union: rings of different polygons may
+// then overlap or cross where the simplification moved them (up to tolerance_m).
+MultiPolygon SimplifyRings(const MultiPolygon& polygons, double tolerance_m);
 
 }  // namespace fleetmap::geometry
