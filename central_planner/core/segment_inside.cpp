@@ -83,16 +83,19 @@ bool RegionIndex::Contains(const Vec2& p) const {
   const Vec2 slack(kBucketSlackM, kBucketSlackM);
   if (!Box2{bounds_.min - slack, bounds_.max + slack}.Contains(p)) return false;
   if (OnBoundaryNear(p)) return true;
-  // Even-odd ray cast towards +x along p's row of cells; a crossing is counted only in the
-  // cell holding its x, so an edge bucketed in several cells counts once.
+  // Even-odd ray cast along p's row of cells, towards the nearer end of the row; a crossing is
+  // counted only in the cell holding its x, so an edge bucketed in several cells counts once.
+  // (p is not on the boundary, so both directions give the same parity.)
   const long cy = Row(p.y());
+  const long from = Column(p.x());
+  const bool towards_right = 2 * from >= nx_ - 1;  // fewer cells on the right
   bool inside = false;
-  for (long cx = Column(p.x()); cx < nx_; ++cx) {
+  for (long cx = from; towards_right ? cx < nx_ : cx >= 0; cx += towards_right ? 1 : -1) {
     for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
       const Segment& e = edges_[*it];
       if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
       const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
-      if (x > p.x() && Column(x) == cx) inside = !inside;
+      if ((towards_right ? x > p.x() : x < p.x()) && Column(x) == cx) inside = !inside;
     }
   }
   return inside;
