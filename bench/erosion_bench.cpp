@@ -106,17 +106,16 @@ void BenchWorld(const std::string& path, int steps) {
     recomputed.push_back(static_cast<double>(tiles.LastRecomputedTiles()) /
                          static_cast<double>(std::max<std::size_t>(1, tiles.LastBoundaryTiles())));
     if (k % 25 == 0 || k + 1 == steps) {  // the region check is slow; now and then
-      const double d = geo::Area(geo::Difference(warm, whole)) + geo::Area(geo::Difference(whole, warm));
+      const double d =
+          geo::Area(geo::Difference(warm, whole)) + geo::Area(geo::Difference(whole, warm));
       worst_difference = std::max(worst_difference, d);
     }
     visited.push_back(Step(free, visited, rng));
   }
   const std::string name = path.substr(path.find_last_of('/') + 1);
   std::printf("| %s | %d | %zu | %.2f | %.2f | %.2f | %.2f | %.0f %% | %.1e |\n", name.c_str(),
-              steps, VertexCount(map),
-              Median(offset_ms), Median(cold_ms), Median(warm_ms),
-              warm_ms.empty() ? 0.0 : warm_ms.back(), 100.0 * Median(recomputed),
-              worst_difference);
+              steps, VertexCount(map), Median(offset_ms), Median(cold_ms), Median(warm_ms),
+              warm_ms.empty() ? 0.0 : warm_ms.back(), 100.0 * Median(recomputed), worst_difference);
 }
 
 }  // namespace
@@ -130,9 +129,10 @@ int main(int argc, char** argv) {
     worlds = {dir + "0510035343_A_40_1_102.world", dir + "0510032192_A_40_1_203.world",
               dir + "50041193.world"};
   }
-  std::printf("| floor | steps | map vertices (last) | Offset median ms | tiled, fresh, median ms "
-              "| tiled, kept tiles, median ms | kept tiles, last step ms | tiles recomputed, "
-              "median | worst region difference m2 |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| floor | steps | map vertices (last) | Offset median ms | tiled, fresh, median ms "
+      "| tiled, kept tiles, median ms | kept tiles, last step ms | tiles recomputed, "
+      "median | worst region difference m2 |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& w : worlds) {
     try {
       BenchWorld(w, steps);

@@ -49,7 +49,8 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       return std::nullopt;
     }
     exploration::DecisionContext context;
-    exploration::BuildDecisionContext(m, {o.robot_radius_m, o.margin_m}, context, &decision_memory_);
+    exploration::BuildDecisionContext(m, {o.robot_radius_m, o.margin_m}, context,
+                                      &decision_memory_);
     const FleetAssignmentOptions fleet = AssignmentOptions(options_);
     if (context.planner == nullptr) {
       if (auto turn = TurnAroundGoal(context, fleet.max_escape_m, record)) return turn;

@@ -15,9 +15,9 @@
 namespace fleetmap::geometry {
 namespace {
 
-using namespace clipper_detail;  // NOLINT: the detail of this library
+using namespace clipper_detail;                // NOLINT: the detail of this library
 using TileId = std::pair<cl::cInt, cl::cInt>;  // (row, column): sorted row by row
-using EdgeKey = std::array<cl::cInt, 4>;      // a directed boundary edge, from -> to
+using EdgeKey = std::array<cl::cInt, 4>;       // a directed boundary edge, from -> to
 
 // How far beyond the erosion distance a tile's window reaches: more than d, so that the cut
 // along the window's border erodes nothing inside the tile.
@@ -32,7 +32,13 @@ cl::cInt FloorDiv(cl::cInt a, cl::cInt b) {
   return q;
 }
 
-cl::cInt CeilDiv(cl::cInt a, cl::cInt b) { return -FloorDiv(-a, b); }
+cl::cInt CeilDiv(cl::cInt a, cl::cInt b) {
+  return -FloorDiv(-a, b);
+}
+
+cl::cInt Mod(cl::cInt a, cl::cInt b) {
+  return a - FloorDiv(a, b) * b;
+}
 
 struct EdgeHash {
   std::size_t operator()(const EdgeKey& e) const {
@@ -46,7 +52,9 @@ using EdgeSet = std::unordered_set<EdgeKey, EdgeHash>;
 struct IntBox {
   cl::cInt x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool Meets(const IntBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
-  bool Within(const IntBox& o) const { return o.x0 <= x0 && x1 <= o.x1 && o.y0 <= y0 && y1 <= o.y1; }
+  bool Within(const IntBox& o) const {
+    return o.x0 <= x0 && x1 <= o.x1 && o.y0 <= y0 && y1 <= o.y1;
+  }
 };
 
 IntBox BoundsOf(const cl::Path& path) {
@@ -58,7 +66,9 @@ IntBox BoundsOf(const cl::Path& path) {
   return b;
 }
 
-cl::Path BoxPath(const IntBox& b) { return {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}}; }
+cl::Path BoxPath(const IntBox& b) {
+  return {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}};
+}
 
 // The fixed grid: tile (j, i) is [i T, (i + 1) T] x [j T, (j + 1) T]; its window is the tile
 // grown by `grow` on every side.
@@ -89,8 +99,21 @@ EdgeSet EdgesOf(const cl::Paths& paths) {
   return edges;
 }
 
-IntBox EdgeBox(const EdgeKey& e) {
-  return {std::min(e[0], e[2]), std::min(e[1], e[3]), std::max(e[0], e[2]), std::max(e[1], e[3])};
+// Appends every tile whose window meets the edge: the edge is cut into pieces no longer than a
+// tile, so that a long diagonal edge visits the tiles along it, not those of its whole box.
+void TilesAlong(const EdgeKey& e, const Grid& grid, std::vector<TileId>& out) {
+  const double dx = static_cast<double>(e[2] - e[0]), dy = static_cast<double>(e[3] - e[1]);
+  const auto pieces =
+      static_cast<long>(std::ceil(std::hypot(dx, dy) / static_cast<double>(grid.tile)));
+  const auto at = [&](long k) {
+    const double t = static_cast<double>(k) / static_cast<double>(std::max(1L, pieces));
+    return cl::IntPoint(e[0] + std::llround(t * dx), e[1] + std::llround(t * dy));
+  };
+  for (long k = 0; k < std::max(1L, pieces); ++k) {
+    const cl::IntPoint a = at(k), b = at(k + 1);
+    grid.TilesNear({std::min(a.X, b.X), std::min(a.Y, b.Y), std::max(a.X, b.X), std::max(a.Y, b.Y)},
+                   out);
+  }
 }
 
 void SortUnique(std::vector<TileId>& tiles) {
@@ -104,9 +127,12 @@ cl::Path ClipSide(const cl::Path& in, bool x_axis, cl::cInt bound, bool above) {
   cl::Path out;
   if (in.empty()) return out;
   const auto coord = [x_axis](const cl::IntPoint& p) { return x_axis ? p.X : p.Y; };
-  const auto kept = [&](const cl::IntPoint& p) { return above ? coord(p) >= bound : coord(p) <= bound; };
+  const auto kept = [&](const cl::IntPoint& p) {
+    return above ? coord(p) >= bound : coord(p) <= bound;
+  };
   const auto crossing = [&](const cl::IntPoint& a, const cl::IntPoint& b) {
-    const double t = static_cast<double>(bound - coord(a)) / static_cast<double>(coord(b) - coord(a));
+    const double t =
+        static_cast<double>(bound - coord(a)) / static_cast<double>(coord(b) - coord(a));
     if (x_axis) return cl::IntPoint(bound, a.Y + std::llround(t * static_cast<double>(b.Y - a.Y)));
     return cl::IntPoint(a.X + std::llround(t * static_cast<double>(b.X - a.X)), bound);
   };
@@ -133,7 +159,8 @@ cl::Paths Run(cl::ClipType type, const cl::Paths& subject, const cl::Paths& clip
   clipper.AddPaths(subject, cl::ptSubject, true);
   clipper.AddPaths(clip, cl::ptClip, true);
   cl::Paths out;
-  if (!clipper.Execute(type, out, kFill, kFill)) throw std::invalid_argument("ErodeTiled: Clipper failed");
+  if (!clipper.Execute(type, out, kFill, kFill))
+    throw std::invalid_argument("ErodeTiled: Clipper failed");
   return out;
 }
 
@@ -154,10 +181,10 @@ int WindingAt(const cl::Paths& paths, double x, double y) {
   return winding;
 }
 
-// Removes the seams of the union: vertices on a tile line between two collinear edges.
+// Removes the seams of the stitching: vertices on a tile line between two collinear edges.
 void RemoveSeams(cl::Path& path, cl::cInt tile) {
   const auto on_line = [tile](const cl::IntPoint& p) {
-    return p.X - FloorDiv(p.X, tile) * tile == 0 || p.Y - FloorDiv(p.Y, tile) * tile == 0;
+    return Mod(p.X, tile) == 0 || Mod(p.Y, tile) == 0;
   };
   cl::Path kept;
   for (std::size_t k = 0; k < path.size(); ++k) {
@@ -166,15 +193,14 @@ void RemoveSeams(cl::Path& path, cl::cInt tile) {
       const cl::IntPoint& a = kept.empty() ? path.back() : kept.back();
       const cl::IntPoint& b = path[(k + 1) % path.size()];
       const double dx = static_cast<double>(b.X - a.X), dy = static_cast<double>(b.Y - a.Y);
-      const double cross = dx * static_cast<double>(v.Y - a.Y) - dy * static_cast<double>(v.X - a.X);
+      const double cross =
+          dx * static_cast<double>(v.Y - a.Y) - dy * static_cast<double>(v.X - a.X);
       if (std::abs(cross) <= kSeamUnits * std::hypot(dx, dy)) continue;
     }
     kept.push_back(v);
   }
   path = std::move(kept);
 }
-
-cl::cInt Mod(cl::cInt a, cl::cInt b) { return a - FloorDiv(a, b) * b; }
 
 using Point = std::pair<cl::cInt, cl::cInt>;
 using LineId = std::pair<int, cl::cInt>;  // (0: the vertical x = c, 1: the horizontal y = c)
@@ -280,13 +306,46 @@ void Canonicalise(MultiPolygon& polygons) {
   });
 }
 
+// Between two boundary tiles of a row the tiles' windows meet no edge: they are all inside or
+// all outside, as the first one's centre; before the first and after the last, outside.
+// Appends one box per run inside.
+void AddInteriorRuns(const std::vector<TileId>& boundary, const cl::Paths& paths, const Grid& grid,
+                     cl::Paths& pieces) {
+  for (std::size_t k = 1; k < boundary.size(); ++k) {
+    const TileId& a = boundary[k - 1];
+    const TileId& b = boundary[k];
+    if (a.first != b.first || b.second == a.second + 1) continue;
+    const IntBox first = grid.Box({a.first, a.second + 1}, 0);
+    const double cx = 0.5 * static_cast<double>(first.x0 + first.x1);
+    const double cy = 0.5 * static_cast<double>(first.y0 + first.y1);
+    if (WindingAt(paths, cx, cy) > 0) {
+      pieces.push_back(BoxPath({first.x0, first.y0, grid.Box(b, 0).x0, first.y1}));
+    }
+  }
+}
+
+// The parts as one region. They meet along tile lines and are stitched there (Clipper's union
+// of so many touching parts took 6.5 ms of 13 on a 5000-vertex KTH map); when a chain does not
+// close, Clipper merges them instead (`stitched` false).
+MultiPolygon Merge(const cl::Paths& pieces, cl::cInt tile, bool& stitched) {
+  stitched = false;
+  if (pieces.empty()) return {};
+  cl::Paths rings;
+  stitched = Stitch(pieces, tile, rings);
+  if (!stitched) rings = Run(cl::ctUnion, pieces, {});
+  for (cl::Path& ring : rings) RemoveSeams(ring, tile);
+  MultiPolygon out = stitched ? FromRings(rings) : Execute(cl::ctUnion, rings, {});
+  Canonicalise(out);
+  return out;
+}
+
 }  // namespace
 
 struct ErosionTiles::Impl {
   double distance_m = -1.0;
   ErosionOptions options;
-  EdgeSet edges;                        // the boundary of the last call's polygons
-  std::map<TileId, cl::Paths> parts;    // the last call's boundary tiles and their parts
+  EdgeSet edges;                      // the boundary of the last call's polygons
+  std::map<TileId, cl::Paths> parts;  // the last call's boundary tiles and their parts
   std::size_t boundary_tiles = 0, recomputed = 0;
   bool last_stitched = false;
 
@@ -297,8 +356,8 @@ struct ErosionTiles::Impl {
   }
 
   MultiPolygon Erode(const MultiPolygon& polygons, double d, const ErosionOptions& o);
-  cl::Paths ErodeTile(const cl::Paths& paths, const std::vector<IntBox>& bounds,
-                      const Grid& grid, const TileId& t) const;
+  cl::Paths ErodeTile(const cl::Paths& paths, const std::vector<IntBox>& bounds, const Grid& grid,
+                      const TileId& t) const;
   std::vector<TileId> ChangedTiles(const EdgeSet& now, const Grid& grid) const;
 };
 
@@ -325,9 +384,9 @@ cl::Paths ErosionTiles::Impl::ErodeTile(const cl::Paths& paths, const std::vecto
 std::vector<TileId> ErosionTiles::Impl::ChangedTiles(const EdgeSet& now, const Grid& grid) const {
   std::vector<TileId> changed;
   for (const EdgeKey& e : now)
-    if (!edges.contains(e)) grid.TilesNear(EdgeBox(e), changed);
+    if (!edges.contains(e)) TilesAlong(e, grid, changed);
   for (const EdgeKey& e : edges)
-    if (!now.contains(e)) grid.TilesNear(EdgeBox(e), changed);
+    if (!now.contains(e)) TilesAlong(e, grid, changed);
   SortUnique(changed);
   return changed;
 }
@@ -350,7 +409,7 @@ MultiPolygon ErosionTiles::Impl::Erode(const MultiPolygon& polygons, double d,
   const Grid grid{ToGrid(o.tile_m), ToGrid(d + kWindowBeyondM)};
   EdgeSet now = EdgesOf(paths);
   std::vector<TileId> boundary;
-  for (const EdgeKey& e : now) grid.TilesNear(EdgeBox(e), boundary);
+  for (const EdgeKey& e : now) TilesAlong(e, grid, boundary);
   SortUnique(boundary);
   const std::vector<TileId> changed = ChangedTiles(now, grid);
 
@@ -365,33 +424,11 @@ MultiPolygon ErosionTiles::Impl::Erode(const MultiPolygon& polygons, double d,
     pieces.insert(pieces.end(), part.begin(), part.end());
     kept.emplace_hint(kept.end(), t, std::move(part));
   }
-  // Between two boundary tiles of a row, the tiles' windows meet no edge: all inside or all
-  // outside, as their first tile's centre. Before the first and after the last, outside.
-  for (std::size_t k = 1; k < boundary.size(); ++k) {
-    const TileId& a = boundary[k - 1];
-    const TileId& b = boundary[k];
-    if (a.first != b.first || b.second == a.second + 1) continue;
-    const IntBox first = grid.Box({a.first, a.second + 1}, 0);
-    const double cx = 0.5 * static_cast<double>(first.x0 + first.x1);
-    const double cy = 0.5 * static_cast<double>(first.y0 + first.y1);
-    if (WindingAt(paths, cx, cy) > 0) {
-      pieces.push_back(BoxPath({first.x0, first.y0, grid.Box(b, 0).x0, first.y1}));
-    }
-  }
+  AddInteriorRuns(boundary, paths, grid, pieces);
   parts = std::move(kept);
   edges = std::move(now);
   boundary_tiles = boundary.size();
-  if (pieces.empty()) return {};
-  // The parts meet along tile lines: stitched there (Clipper's union of so many touching
-  // parts took 6.5 ms of 13 on a 5000-vertex KTH map), else merged by Clipper.
-  cl::Paths rings;
-  const bool stitched = Stitch(pieces, grid.tile, rings);
-  last_stitched = stitched;
-  if (!stitched) rings = Run(cl::ctUnion, pieces, {});
-  for (cl::Path& ring : rings) RemoveSeams(ring, grid.tile);
-  MultiPolygon out = stitched ? FromRings(rings) : Execute(cl::ctUnion, rings, {});
-  Canonicalise(out);
-  return out;
+  return Merge(pieces, grid.tile, last_stitched);
 }
 
 ErosionTiles::ErosionTiles() : impl_(std::make_unique<Impl>()) {}
@@ -409,9 +446,15 @@ MultiPolygon ErosionTiles::Erode(const MultiPolygon& polygons, double distance_m
   }
 }
 
-std::size_t ErosionTiles::LastBoundaryTiles() const { return impl_->boundary_tiles; }
-std::size_t ErosionTiles::LastRecomputedTiles() const { return impl_->recomputed; }
-bool ErosionTiles::LastStitched() const { return impl_->last_stitched; }
+std::size_t ErosionTiles::LastBoundaryTiles() const {
+  return impl_->boundary_tiles;
+}
+std::size_t ErosionTiles::LastRecomputedTiles() const {
+  return impl_->recomputed;
+}
+bool ErosionTiles::LastStitched() const {
+  return impl_->last_stitched;
+}
 
 MultiPolygon ErodeTiled(const MultiPolygon& polygons, double distance_m,
                         const ErosionOptions& options) {

@@ -4,13 +4,15 @@
 // update as the map grows. Whether a point is at least d inside depends only on the polygon
 // within d of it, so a tile's part of the erosion is the erosion of the polygon clipped to the
 // tile grown by more than d (Sutherland and Hodgman 1974, ring by ring), cut back to the tile;
-// the parts are stitched along the tile lines into one region. Clipper's offset grows faster than the input: on a KTH floor map
-// of 2140 vertices it took 10-12 ms in one piece and 6 ms summed over 8 m tiles
-// (docs/benchmark.md, "Erosion tile by tile"). An ErosionTiles keeps every tile's part and recomputes only the tiles
-// whose grown square meets a boundary edge that was added or removed since its last call; the
-// result is the one computing every tile afresh gives (tests/unit/geometry/tiled_erosion_test).
-// Against geometry::Offset the region differs only by the vertices where it crosses a tile
-// line (each within 2 grid units of the line it lies on) and by Clipper's rounding.
+// the parts are stitched along the tile lines into one region. Clipper's offset grows faster
+// than its input (bench/erosion_bench: 54 ms for one offset of a 5500-vertex KTH map, 31 ms
+// tile by tile from scratch). An ErosionTiles keeps every tile's part and recomputes only the
+// tiles whose grown square meets a boundary edge added or removed since its last call (7 ms
+// there); the result is the one computing every tile afresh gives, vertex for vertex
+// (tests/unit/geometry/tiled_erosion_test). Against geometry::Offset of the whole map the
+// region differs by Clipper's rounding only: the vertices where it crosses a tile line are
+// removed (each within 2 grid units of the line through its neighbours), and the two regions
+// differ by under 1e-3 m2 on the test floors.
 #include <cstddef>
 #include <memory>
 
@@ -19,8 +21,8 @@
 namespace fleetmap::geometry {
 
 struct ErosionOptions {
-  double tile_m = 12.0;             // side of the grid's squares, anchored at the origin
-  double arc_tolerance_m = 0.005;   // round joins, as OffsetOptions
+  double tile_m = 12.0;            // side of the grid's squares, anchored at the origin
+  double arc_tolerance_m = 0.005;  // round joins, as OffsetOptions
 };
 
 // The tiles' parts of the last erosion, reused by the next one. Not thread-safe.

@@ -143,6 +143,16 @@ TEST(TiledErosionTest, KeptTilesGiveTheFreshRegionWhateverChanged) {
   EXPECT_GT(reused, 100u);
 }
 
+// A long diagonal edge visits the tiles along it, not every tile of its bounding box (15,625
+// here), and the region is still Offset's.
+TEST(TiledErosionTest, LongDiagonalEdgesVisitOnlyTheTilesAlongThem) {
+  const MultiPolygon wedge{Polygon{{{0, 0}, {1500, 1500}, {0, 60}}, {}}};
+  ErosionTiles tiles;
+  const MultiPolygon tiled = tiles.Erode(wedge, kRadius);
+  EXPECT_LT(tiles.LastBoundaryTiles(), 3000u);
+  EXPECT_NEAR(Area(tiled), Area(Offset(wedge, -kRadius)), 1e-3);
+}
+
 TEST(TiledErosionTest, EmptyThinAndBadInput) {
   EXPECT_TRUE(ErodeTiled({}, kRadius).empty());
   EXPECT_TRUE(ErodeTiled({Box(0, 0, 10, 0.5)}, kRadius).empty());  // thinner than 2 r
@@ -159,7 +169,8 @@ TEST(TiledErosionTest, EmptyThinAndBadInput) {
   ErosionTiles tiles;
   tiles.Erode(Floor(), kRadius);
   EXPECT_THROW(tiles.Erode(Floor(), nan), std::invalid_argument);
-  EXPECT_EQ(SortedVertices(tiles.Erode(Floor(), kRadius)), SortedVertices(ErodeTiled(Floor(), kRadius)));
+  EXPECT_EQ(SortedVertices(tiles.Erode(Floor(), kRadius)),
+            SortedVertices(ErodeTiled(Floor(), kRadius)));
   EXPECT_EQ(tiles.LastRecomputedTiles(), tiles.LastBoundaryTiles());
 }
 

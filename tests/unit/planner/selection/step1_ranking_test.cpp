@@ -11,8 +11,11 @@ namespace fleetmap::planner {
 namespace {
 
 // A 30 m corridor whose paths are up to 4 times their straight line (the fake planner's
-// detour), so that the bound and the true score differ; the robot nearer the left end and facing it.
-testing::SceneData DetourCorridor() { return testing::Corridor(30.0, 6.0, 0.3, true, 3.0); }
+// detour), so that the bound and the true score differ; the robot nearer the left end and facing
+// it.
+testing::SceneData DetourCorridor() {
+  return testing::Corridor(30.0, 6.0, 0.3, true, 3.0);
+}
 
 const RobotContext kRobot{{8.0, 3.0, 3.0}, 0.2, 1};
 
@@ -41,8 +44,8 @@ TEST(Step1RankingTest, RankingEverythingScoresEveryCandidateOnItsPathLength) {
   EXPECT_EQ(all.counts.scored + all.counts.unreachable, all.counts.stats.kept);
   for (std::size_t i = 0; i < all.candidates.size(); ++i) {
     const ScoredCandidate& c = all.candidates[i];
-    const PathResult path = data.planner->ShortestPath(kRobot.pose.Translation(),
-                                                       c.candidate.pose.Translation());
+    const PathResult path =
+        data.planner->ShortestPath(kRobot.pose.Translation(), c.candidate.pose.Translation());
     ASSERT_TRUE(path.ok());
     EXPECT_EQ(c.terms.s, path.length_m) << i;
     EXPECT_EQ(c.log_t_step1, LogUtilityStep1(c.terms, options.utility)) << i;
