@@ -1,8 +1,9 @@
 #pragma once
 // Boolean operations and offsets on plain-double multipolygons, computed with Clipper 6.4.2
 // (Angus Johnson's Vatti-based clipper) on an integer grid of kClipperUnitM metres. Clipper is
-// used only inside polygon_ops.cpp. ARCHITECTURE.md ("CGAL 5.5 ... what was measured here")
-// chose Clipper for erosion: it always returns valid output, even from non-simple input.
+// used only inside this library's .cpp files (through clipper_detail.hpp). ARCHITECTURE.md
+// ("CGAL 5.5 ... what was measured here") chose Clipper for erosion: it always returns valid
+// output, even from non-simple input.
 //
 // Inputs: any set of rings; outer rings may be given in either orientation (they are turned
 // counter-clockwise) and holes are turned clockwise; overlapping polygons are allowed (the
