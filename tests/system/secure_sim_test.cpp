@@ -175,6 +175,7 @@ TEST(SecureSim, AnUnauthenticatedParticipantReceivesNothingAndInjectsNothing) {
                                           KeyOf(fake_state), KeyOf(fake_state_1)};
   std::size_t observed = 0;
   std::size_t observed_region_samples = 0;
+  int observer_status_writers = 0;  // the most planner status writers the observer matched
   // Matched endpoints beyond the intruder's own: each fake writer matches its one tap reader
   // (default partition, robot_1 in robot_*), nothing else may match.
   int extra_matched = 0;
@@ -190,6 +191,7 @@ TEST(SecureSim, AnUnauthenticatedParticipantReceivesNothingAndInjectsNothing) {
     maps.Drain(own);
     statuses.Drain(own);
     while (observed_status.Take()) ++observed;
+    observer_status_writers = std::max(observer_status_writers, observed_status.MatchedWriters());
     while (observed_regions.Take()) ++observed_region_samples;
     extra_matched = std::max(
         {extra_matched, regions.Matched() - 2, states.Matched() - 2, assignments.Matched(),
@@ -208,7 +210,8 @@ TEST(SecureSim, AnUnauthenticatedParticipantReceivesNothingAndInjectsNothing) {
   EXPECT_EQ(extra_matched, 0) << "an endpoint without credentials matched a fleet endpoint";
   const json m = MetricsAfterExit0(sim, out);
   ExpectRunOk(m);
-  EXPECT_GT(observed, 0u) << "the observer with credentials received no status";
+  EXPECT_GT(observed, 0u) << "the observer with credentials received no status (status writers "
+                          << "matched: " << observer_status_writers << ")";
   EXPECT_GT(observed_region_samples, 0u) << "the observer with credentials received no region";
   ExpectNoInjectedRegion(out);
   const json planner = ReadJson(out / "planner.json");
