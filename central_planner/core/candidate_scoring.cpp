@@ -108,7 +108,6 @@ Step1Ranking::Step1Ranking(const SelectionScene& scene, const SceneIndex& index,
   for (std::size_t i = 0; i < by_bound_.size(); ++i) by_bound_[i] = i;
   std::stable_sort(by_bound_.begin(), by_bound_.end(),
                    [this](std::size_t a, std::size_t b) { return bound_[a] > bound_[b]; });
-  counts_.unscored = all_.size();
 }
 
 // The ranking's order: higher score first, then sampling order.
@@ -121,7 +120,6 @@ bool Step1Ranking::ScoredAfter(std::size_t a, std::size_t b) const {
 }
 
 void Step1Ranking::Score(std::size_t i) {
-  --counts_.unscored;
   const double s = lengths_->Length(all_[i].candidate.pose.Translation());
   if (!std::isfinite(s) || s < 0.0) {
     ++counts_.unreachable;
@@ -156,7 +154,11 @@ const ScoredCandidate* Step1Ranking::Next() {
   return &all_[best];
 }
 
-Step1Counts Step1Ranking::Counts() const { return counts_; }
+Step1Counts Step1Ranking::Counts() const {
+  Step1Counts out = counts_;
+  out.unscored = all_.size() - next_unscored_;
+  return out;
+}
 
 GeometricScoring ScoreGeometric(const SelectionScene& scene, const SceneIndex& index,
                                 const RobotContext& robot, const SensorModel& sensor,

@@ -1,9 +1,11 @@
 #pragma once
 // Step 1 of the paper's two-step evaluation (section 3), shared by SELECT_NEW_POS and the
-// baseline strategies: sample the candidates (RDN_SAMPLE), get every admissible path length s
-// from the robot in one PathPlanner::PathLengths call, and fill the terms of equation 1 known
-// from where the robot stands: s, s_v and l_v of the closest free edge, the rotation theta,
-// the robot's Gamma and d_l. Then, for the few that go on, the admissible path itself.
+// baseline strategies: sample the candidates (RDN_SAMPLE), get admissible path lengths s from
+// the robot through one PathPlanner::LengthsFrom query (for SELECT_NEW_POS only those of the
+// candidates that can still be among the m best, Step1Ranking), and fill the terms of
+// equation 1 known from where the robot stands: s, s_v and l_v of the closest free edge, the
+// rotation theta, the robot's Gamma and d_l. Then, for the few that go on, the admissible
+// path itself.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -97,7 +99,7 @@ class Step1Ranking {
   std::size_t next_unscored_ = 0;     // position in by_bound_
   std::vector<std::size_t> scored_;   // reachable, not handed out yet: a heap, best on top
   std::unique_ptr<PathLengthQuery> lengths_;  // made on the first Next
-  Step1Counts counts_;
+  Step1Counts counts_;  // unscored is derived (Counts)
 };
 
 // Samples and ranks every candidate of step 1 (for the baselines, which score all of them).

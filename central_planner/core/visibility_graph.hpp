@@ -4,7 +4,7 @@
 // Geometry", chapter 15). Shortest paths in a polygonal domain bend only at reflex vertices,
 // so the nodes are the reflex vertices (concave seen from the free side) of the outer rings
 // and holes, and the edges the mutually visible, bitangent node pairs. Queries link start and
-// goal to the nodes they see and run A* (ShortestPath) or one Dijkstra (PathLengths).
+// goal to the nodes they see and run A* (ShortestPath) or one Dijkstra (LengthsFrom).
 #include <cstddef>
 #include <memory>
 #include <string>

@@ -23,7 +23,7 @@ using EdgeKey = std::array<cl::cInt, 4>;       // a directed boundary edge, from
 // along the window's border erodes nothing inside the tile.
 constexpr double kWindowBeyondM = 0.01;
 // A vertex on a tile line whose edges are collinear within this (grid units) is a seam left by
-// the union of two tiles' parts, not a corner; it is removed.
+// stitching two tiles' parts, not a corner; it is removed.
 constexpr double kSeamUnits = 2.0;
 
 cl::cInt FloorDiv(cl::cInt a, cl::cInt b) {
