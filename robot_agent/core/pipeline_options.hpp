@@ -19,7 +19,12 @@ struct PerceptionPipelineOptions {
   std::size_t model_scans = 3;  // recent scans kept as the matching model
   // Spacing of the model points along the map's FULL edges and the scans' fitted lines.
   double model_point_spacing_m = 0.05;
-  double min_match_confidence = 0.3;  // below: the correction is refused, odometry kept
+  // Below: the correction is refused, odometry kept. Low on purpose: the confidence is
+  // overlap * (1 - H / truncation), and a scan that looks half into unmapped space (a robot
+  // entering a room) scores about 0.25 however well its mapped half fits. Refusing such
+  // scans let odometry error into the map (docs/benchmark.md, problem 1, 20 Dec 2026); the
+  // matcher's own overlap floor and the Mahalanobis gate below still refuse bad matches.
+  double min_match_confidence = 0.05;
   // Without the odometry prior, a correction must lower the two-sided partial Hausdorff
   // distance of the odometry guess by at least this (metres); otherwise the guess is as good
   // an explanation and is kept. This refuses corrections along ambiguous corridors that only
@@ -35,8 +40,11 @@ struct PerceptionPipelineOptions {
   double confirm_max_rad = 0.0087;  // 0.5 degree
   double min_correction_confidence = 0.5;
   // Position variance (m^2) added per perception when matching is refused or off; the
-  // heading variance grows by the same number in rad^2.
-  double unmatched_variance = 0.01;
+  // heading variance grows by the same number in rad^2. 0 by default: the odometry model
+  // already grows the covariance with the motion, and a robot that did not move is not less
+  // sure of its pose because one scan was refused (with 0.01 the next match searched +-0.3 m
+  // and slid along a lone wall; problem 1).
+  double unmatched_variance = 0.0;
 
   // The estimate's covariance is a Gaussian prior of the match (ScanMatcher::Match with a
   // covariance), widened to at least these standard deviations (the covariance a match

@@ -66,8 +66,11 @@ struct ScanMatcherOptions {
   std::size_t min_points = 10;          // refuse scans or models with fewer finite points
   double occlusion_margin_m = 0.2;      // model points this far behind a return are hidden
   // Match with a guess covariance: the guess is a Gaussian prior on the pose, weighed against
-  // point residuals of this standard deviation (metres).
-  double prior_residual_sigma_m = 0.02;
+  // point residuals of this standard deviation (metres). It stands for the model's error
+  // (fitted lines, regions placed at earlier estimates), not only the laser's 1 cm, and the
+  // residuals of neighbouring points are not independent: with 2 cm the prior weighed as
+  // much as one of 180 points, and a scan of one wall slid along it (problem 1).
+  double prior_residual_sigma_m = 0.05;
   // With a prior, refined candidates farther than this Mahalanobis distance from the guess are
   // not considered (0: all are); the best one within it wins.
   double prior_gate_sigmas = 4.0;

@@ -73,19 +73,27 @@ TEST(PerceptionPipelineTest, MatchingCorrectsNoisyOdometryOnRealScans) {
   EXPECT_LT(median(after), 0.03) << "median step error before matching " << median(before);
 }
 
-TEST(PerceptionPipelineTest, WithoutMatchingKeepsOdometryAndGrowsCovariance) {
+TEST(PerceptionPipelineTest, WithoutMatchingKeepsOdometryAndItsCovariance) {
   io::CarmenReadOptions read;
   read.max_scans = 3;
   const auto scans = io::ReadCarmenLog(kLog, read);
-  PerceptionPipelineOptions options;
-  options.matching_enabled = false;
-  PerceptionPipeline pipeline(1, options);
   const geometry::Pose2 guess{scans[1].pose.x + 0.2, scans[1].pose.y, scans[1].pose.theta};
-  pipeline.Process(scans[0].scan, WithCovariance(scans[0].pose));
-  const auto r = pipeline.Process(scans[1].scan, WithCovariance(guess));
-  EXPECT_FALSE(r.match_attempted);
-  EXPECT_DOUBLE_EQ(r.region.pose.pose.x, guess.x);
-  EXPECT_GT(r.region.pose.covariance[0], 0.01);
+  const auto second_region = [&](double unmatched_variance) {
+    PerceptionPipelineOptions options;
+    options.matching_enabled = false;
+    options.unmatched_variance = unmatched_variance;
+    PerceptionPipeline pipeline(1, options);
+    pipeline.Process(scans[0].scan, WithCovariance(scans[0].pose));
+    return pipeline.Process(scans[1].scan, WithCovariance(guess));
+  };
+  const auto kept = second_region(PerceptionPipelineOptions{}.unmatched_variance);
+  EXPECT_FALSE(kept.match_attempted);
+  EXPECT_DOUBLE_EQ(kept.region.pose.pose.x, guess.x);
+  // By default the odometry model alone grows the covariance (the estimate's, kept).
+  EXPECT_DOUBLE_EQ(kept.region.pose.covariance[0], WithCovariance(guess).covariance[0]);
+  const auto grown = second_region(0.02);
+  EXPECT_DOUBLE_EQ(grown.region.pose.pose.x, guess.x);
+  EXPECT_NEAR(grown.region.pose.covariance[0], WithCovariance(guess).covariance[0] + 0.02, 1e-12);
 }
 
 TEST(PerceptionPipelineTest, RegionIsLocalPolygonPlacedAtPoseAndLandmarksArePlaced) {
