@@ -69,7 +69,8 @@ struct ScanMatcherOptions {
   // point residuals of this standard deviation (metres). It stands for the model's error
   // (fitted lines, regions placed at earlier estimates), not only the laser's 1 cm, and the
   // residuals of neighbouring points are not independent: with 2 cm the prior weighed as
-  // much as one of 180 points, and a scan of one wall slid along it (problem 1).
+  // much as one of 180 points, and a scan of one wall slid along it (docs/benchmark.md,
+  // problem 1; test ALoneWallLeavesThePositionAlongItToThePrior).
   double prior_residual_sigma_m = 0.05;
   // With a prior, refined candidates farther than this Mahalanobis distance from the guess are
   // not considered (0: all are); the best one within it wins.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "shared/geometry/segment.hpp"
@@ -112,6 +113,52 @@ TEST(ScanMatcherPriorTest, NoPoseBeyondThePriorsGateIsReturned) {
   const MatchResult ungated = ScanMatcher(no_gate).Match(scan, model, guess, Diagonal(0.02, 0.01));
   EXPECT_LT(std::hypot(ungated.pose.x - truth.x, ungated.pose.y - truth.y),
             std::hypot(tight.pose.x - truth.x, tight.pose.y - truth.y));
+}
+
+// The end points (robot frame, or world frame when `world`) of a 181-beam, 180-degree, 8 m scan from
+// `pose` with 1 cm Gaussian range noise.
+Points NoisyScan(const std::vector<Segment>& walls, const Pose2& pose, std::mt19937& rng,
+                 bool world) {
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Points out;
+  for (const Vec2& p : Scan(walls, pose)) {
+    const Vec2 q = p * ((p.norm() + noise(rng)) / p.norm());
+    out.push_back(world ? pose.Transform(q) : q);
+  }
+  return out;
+}
+
+TEST(ScanMatcherPriorTest, ALoneWallLeavesThePositionAlongItToThePrior) {
+  // A robot 1.9 m from a long wall sees nothing else, as on KTH 50057024 (docs/benchmark.md,
+  // problem 1). The model holds three earlier noisy scans of the wall. Along the wall only
+  // the prior (10 cm, as after a refused scan used to leave it) informs the pose.
+  const std::vector<Segment> walls{{{-1.9, -20.0}, {-1.9, 20.0}}};
+  const Pose2 truth{0.0, 0.0, std::numbers::pi - 0.3};
+  const Eigen::Matrix3d prior = Eigen::Vector3d(0.01, 0.01, 0.0104).asDiagonal();
+  const auto mean_slide = [&](const ScanMatcherOptions& options) {
+    double sum = 0.0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      std::mt19937 rng(seed);
+      Points model;
+      for (double y : {-0.6, -0.3, 0.0}) {
+        const Points m = NoisyScan(walls, {0.0, y, std::numbers::pi}, rng, true);
+        model.insert(model.end(), m.begin(), m.end());
+      }
+      const MatchResult r =
+          ScanMatcher(options).Match(NoisyScan(walls, truth, rng, false), model, truth, prior);
+      sum += std::abs(r.pose.y - truth.y);
+    }
+    return sum / 20.0;
+  };
+  ScanMatcherOptions options;
+  options.search_window_m = 0.3;
+  options.search_window_rad = 0.3;
+  // Measured 4.4 cm (40 seeds) with the default 5 cm point sigma.
+  EXPECT_LT(mean_slide(options), 0.08);
+  // With a 2 cm point sigma the prior counts like one of the ~100 returns and the noise of
+  // scan and model drags the pose along the wall: measured 21 cm.
+  options.prior_residual_sigma_m = 0.02;
+  EXPECT_GT(mean_slide(options), 0.12) << "the test's scene must show the slide";
 }
 
 TEST(ScanMatcherPriorTest, NotPositiveDefiniteCovarianceMeansNoPrior) {
