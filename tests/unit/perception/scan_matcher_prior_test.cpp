@@ -115,8 +115,8 @@ TEST(ScanMatcherPriorTest, NoPoseBeyondThePriorsGateIsReturned) {
             std::hypot(tight.pose.x - truth.x, tight.pose.y - truth.y));
 }
 
-// The end points (robot frame, or world frame when `world`) of a 181-beam, 180-degree, 8 m scan from
-// `pose` with 1 cm Gaussian range noise.
+// The end points (robot frame, or world frame when `world`) of a 181-beam, 180-degree, 8 m
+// scan from `pose` with 1 cm Gaussian range noise.
 Points NoisyScan(const std::vector<Segment>& walls, const Pose2& pose, std::mt19937& rng,
                  bool world) {
   std::normal_distribution<double> noise(0.0, 0.01);
@@ -153,7 +153,7 @@ TEST(ScanMatcherPriorTest, ALoneWallLeavesThePositionAlongItToThePrior) {
   ScanMatcherOptions options;
   options.search_window_m = 0.3;
   options.search_window_rad = 0.3;
-  // Measured 4.4 cm (40 seeds) with the default 5 cm point sigma.
+  // Measured 4.4 cm over 40 seeds of this scene with the default 5 cm point sigma.
   EXPECT_LT(mean_slide(options), 0.08);
   // With a 2 cm point sigma the prior counts like one of the ~100 returns and the noise of
   // scan and model drags the pose along the wall: measured 21 cm.
