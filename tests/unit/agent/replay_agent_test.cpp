@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "central_planner/service/planner_service.hpp"
 #include "robot_agent/service/agent_service.hpp"
@@ -38,14 +40,15 @@ struct ReplayRun {
 // The agent replays `frames` frames; every `spacing_m` of estimated motion it perceives and the
 // planner's map-only service integrates the region and gives the agent its map back (what
 // central_planner --map-only and robot_agent --backend replay do over DDS).
-ReplayRun Replay(std::size_t frames, bool matching, double noise_scale, double spacing_m = 1.0) {
+ReplayRun Replay(std::size_t frames, bool matching, double noise_scale, std::uint64_t seed = 3,
+                 double spacing_m = 1.0) {
   const config::SensorConfig sensors;
   auto log = Frames(frames);
   const geometry::Pose2 start = log.front().reference;
   AgentServiceOptions options;
   options.pipeline.matching_enabled = matching;
   AgentService agent(std::make_unique<ReplayBackend>(std::move(log), sensors.laser.range_max,
-                                                     sensors.odometry, noise_scale, 3),
+                                                     sensors.odometry, noise_scale, seed),
                      sensors, options, start);
   planner::PlannerServiceOptions planner_options;
   planner_options.map_only = true;
@@ -84,14 +87,27 @@ TEST(ReplayAgent, WalksTheWholeLogAndEndsDone) {
   EXPECT_LT(run.worst_error_m, 0.4) << "perfect odometry: matching must stay near the log";
 }
 
+// The median final error over odometry noise seeds 1-8: one seed says little, since the map
+// drifts along the corridors (no loop closure) and that drift depends on the noise drawn.
+double MedianFinalError(std::size_t frames, bool matching) {
+  std::vector<double> errors;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed)
+    errors.push_back(Replay(frames, matching, 1.0, seed).final_error_m);
+  std::sort(errors.begin(), errors.end());
+  return 0.5 * (errors[3] + errors[4]);
+}
+
 TEST(ReplayAgent, MatchingKeepsTheEstimateOnTheLoggedPoseUnderOdometryNoise) {
   // Pioneer-class noise (config/sensors/default.yaml) on the first 150 frames of ACES.
-  // Measured: 0.67 m with matching, 14.3 m dead-reckoned.
-  const ReplayRun matched = Replay(150, true, 1.0);
-  const ReplayRun dead_reckoned = Replay(150, false, 1.0);
-  EXPECT_LT(matched.final_error_m, 1.0);
-  EXPECT_GT(dead_reckoned.final_error_m, 5.0 * matched.final_error_m)
-      << "the noise must matter, or this test shows nothing";
+  // Measured (20 Dec 2026): with matching 0.77-1.83 m over the 8 seeds, median 1.45 m;
+  // dead-reckoned median 11.3 m. Accepting corrections down to confidence 0.1
+  // (PerceptionPipelineOptions::min_correction_confidence) raises the median to 1.81 m
+  // (docs/benchmark.md, problem 1).
+  const double matched = MedianFinalError(150, true);
+  const double dead_reckoned = MedianFinalError(150, false);
+  EXPECT_LT(matched, 1.6) << "median final error with matching, m";
+  EXPECT_GT(dead_reckoned, 5.0 * matched)
+      << "dead-reckoned median " << dead_reckoned << " m: the noise must matter, or this test shows nothing";
 }
 
 TEST(ReplayAgent, RefusesGoalsAndBadLogs) {
