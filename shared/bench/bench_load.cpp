@@ -28,6 +28,16 @@ exploration::EdgeVerdict VerdictFromName(const std::string& name) {
   throw std::invalid_argument("free_edges: unknown reason '" + name + "'");
 }
 
+FleetFigures FleetFromJson(const json& j) {
+  FleetFigures f;
+  f.latency_ms_median = Get<double>(j, "latency_ms_median", 0.0);
+  f.latency_ms_p99 = Get<double>(j, "latency_ms_p99", 0.0);
+  f.planner_cpu_ms_per_decision = Get<double>(j, "planner_cpu_ms_per_decision", 0.0);
+  f.planner_rss_mib = Get<double>(j, "planner_rss_mib", 0.0);
+  f.agent_rss_mib_max = Get<double>(j, "agent_rss_mib_max", 0.0);
+  return f;
+}
+
 RunResult RunFromJson(const json& j) {
   RunResult r;
   r.spec.id = Get<std::string>(j, "id", "");
@@ -52,6 +62,8 @@ RunResult RunFromJson(const json& j) {
   r.seconds = Get<double>(j, "seconds", 0.0);
   r.timed_out = Get<bool>(j, "timed_out", false);
   r.error = Get<std::string>(j, "error", "");
+  r.spec.robots = Get<std::size_t>(j, "robots", 0);
+  if (j.contains("fleet")) r.fleet = FleetFromJson(j.at("fleet"));
   if (j.contains("metrics")) r.metrics = MetricsFromJson(j.at("metrics"));
   for (const json& d : j.value("decisions", json::array()))
     r.decisions.push_back({d.at(0).get<std::size_t>(), d.at(1).get<double>()});
@@ -76,6 +88,14 @@ exploration::RunMetrics MetricsFromJson(const json& j) {
   m.localization_error_m = Get<double>(j, "localization_error_m", 0.0);
   const json decision = j.value("decision_ms", json::object());
   m.decision_ms = {Get<double>(decision, "median", 0.0), Get<double>(decision, "p99", 0.0)};
+  m.overlap = Get<double>(j, "overlap", 0.0);
+  m.reachable_area_m2 = Get<double>(j, "reachable_area_m2", 0.0);
+  m.explored_area_m2 = Get<double>(j, "explored_area_m2", 0.0);
+  m.turn_arounds = Get<std::size_t>(j, "turn_arounds", 0);
+  for (const json& r : j.value("robots", json::array()))
+    m.robots.push_back({Get<std::uint32_t>(r, "id", 0), Get<double>(r, "distance_m", 0.0),
+                        Get<std::size_t>(r, "sensing_operations", 0),
+                        Get<double>(r, "explored_area_m2", 0.0)});
   m.safe_region_violations = Get<std::size_t>(j, "safe_region_violations", 0);
   m.wall_crossings = Get<std::size_t>(j, "wall_crossings", 0);
   m.glimpses = Get<std::size_t>(j, "glimpses", 0);

@@ -32,6 +32,21 @@ void RequireUnique(const std::vector<T>& values, const std::string& flag) {
     if (!seen.insert(v).second) throw ConfigError(flag + ": value listed twice");
 }
 
+void CheckFleet(const BenchRequest& r) {
+  if (r.robots.empty()) return;
+  RequireUnique(r.robots, "--robots");
+  for (const std::size_t k : r.robots)
+    if (k == 0 || k > 64) throw ConfigError("--robots: " + std::to_string(k) + " is not in 1..64");
+  for (const std::string& s : r.strategies)
+    if (!FleetStrategy(s))
+      throw ConfigError("--strategies: '" + s +
+                        "' cannot run with --robots (the fleet runs "
+                        "paper-predicted, nearest-frontier or gain-distance)");
+  if (!r.fovs_deg.empty() || !r.ranges_m.empty())
+    throw ConfigError("--fov-deg and --range-m cannot be used with --robots: give sensor files");
+  if (r.edge_change_m != 0.0) throw ConfigError("--edge-change cannot be used with --robots");
+}
+
 void Check(const BenchRequest& r) {
   if (r.worlds.empty()) throw ConfigError("--worlds: at least one world file or directory");
   if (r.strategies.empty()) throw ConfigError("--strategies: at least one strategy");
@@ -57,6 +72,7 @@ void Check(const BenchRequest& r) {
   RequireUnique(r.seeds, "--seeds");
   RequireUnique(r.fovs_deg, "--fov-deg");
   RequireUnique(r.ranges_m, "--range-m");
+  CheckFleet(r);
 }
 
 }  // namespace
@@ -66,6 +82,16 @@ std::string SensorVariant::Label() const {
   if (fov_deg > 0.0) label += "_fov" + Shortest(fov_deg);
   if (range_m > 0.0) label += "_r" + Shortest(range_m);
   return label;
+}
+
+bool FleetStrategy(const std::string& name) {
+  return name == "paper-predicted" || name == "nearest-frontier" || name == "gain-distance";
+}
+
+std::string RunSpec::Label() const {
+  return robots == 0
+             ? strategy
+             : strategy + ", " + std::to_string(robots) + (robots == 1 ? " robot" : " robots");
 }
 
 planner::Strategy StrategyFromName(const std::string& name) {
@@ -115,6 +141,38 @@ std::vector<SensorVariant> SensorVariants(const BenchRequest& request) {
   return out;
 }
 
+namespace {
+
+RunSpec MakeRun(const BenchRequest& request, const std::string& world, const SensorVariant& sensor,
+                const std::string& strategy, std::uint64_t seed, std::size_t robots,
+                bool several_sensors) {
+  RunSpec r{world,
+            fs::path(world).stem().string(),
+            strategy,
+            StrategyFromName(strategy),
+            seed,
+            sensor,
+            request.matching,
+            request.odometry_noise,
+            request.odometry_noise_scale,
+            request.max_steps,
+            request.max_seconds,
+            request.edge_change_m,
+            "",
+            robots};
+  r.id = r.world_name + "_" + strategy + "_" + std::to_string(seed);
+  if (several_sensors) r.id += "_" + sensor.Label();
+  if (robots > 0) r.id += "_k" + std::to_string(robots);
+  return r;
+}
+
+// The fleet sizes of the plan; {0} (one robot in-process) without --robots.
+std::vector<std::size_t> FleetSizes(const BenchRequest& request) {
+  return request.robots.empty() ? std::vector<std::size_t>{0} : request.robots;
+}
+
+}  // namespace
+
 std::vector<RunSpec> PlanRuns(const BenchRequest& request) {
   Check(request);
   const std::vector<SensorVariant> sensors = SensorVariants(request);
@@ -123,30 +181,12 @@ std::vector<RunSpec> PlanRuns(const BenchRequest& request) {
     if (!labels.insert(s.Label()).second)
       throw ConfigError("--sensors: two sensor set-ups named '" + s.Label() + "'");
   std::vector<RunSpec> runs;
-  for (const std::string& world : ExpandWorldPaths(request.worlds)) {
-    for (const SensorVariant& sensor : sensors) {
-      for (const std::string& strategy : request.strategies) {
-        for (const std::uint64_t seed : request.seeds) {
-          RunSpec r{world,
-                    fs::path(world).stem().string(),
-                    strategy,
-                    StrategyFromName(strategy),
-                    seed,
-                    sensor,
-                    request.matching,
-                    request.odometry_noise,
-                    request.odometry_noise_scale,
-                    request.max_steps,
-                    request.max_seconds,
-                    request.edge_change_m,
-                    ""};
-          r.id = r.world_name + "_" + strategy + "_" + std::to_string(seed);
-          if (sensors.size() > 1) r.id += "_" + sensor.Label();
-          runs.push_back(std::move(r));
-        }
-      }
-    }
-  }
+  for (const std::string& world : ExpandWorldPaths(request.worlds))
+    for (const SensorVariant& sensor : sensors)
+      for (const std::string& strategy : request.strategies)
+        for (const std::uint64_t seed : request.seeds)
+          for (const std::size_t k : FleetSizes(request))
+            runs.push_back(MakeRun(request, world, sensor, strategy, seed, k, sensors.size() > 1));
   return runs;
 }
 

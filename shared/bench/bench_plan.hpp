@@ -40,7 +40,15 @@ struct BenchRequest {
   // step, NOK. A budget of the harness, not part of the paper's loop.
   double max_seconds = 0.0;
   double edge_change_m = 0.0;  // ExplorationOptions::edge_change_m
+  // Fleet sizes (issue 4, section 6): each run becomes a `fleetmap sim` with that many
+  // robot_agent processes and a central_planner over DDS, instead of the in-process loop.
+  // Empty: in-process runs of one robot.
+  std::vector<std::size_t> robots;
 };
+
+// The strategies a multi-robot run (`fleetmap sim`) can use: the planner service has no
+// glimpse mode (the robots' glimpses would be the paper's single-robot step 2).
+bool FleetStrategy(const std::string& name);
 
 // One exploration run of the benchmark.
 struct RunSpec {
@@ -58,9 +66,13 @@ struct RunSpec {
   // step, NOK. A budget of the harness, not part of the paper's loop.
   double max_seconds = 0.0;
   double edge_change_m = 0.0;  // ExplorationOptions::edge_change_m
-  // "<world>_<strategy>_<seed>", plus "_<sensor label>" when the plan has several sensors:
-  // the run's folder under DIR/runs/.
+  // "<world>_<strategy>_<seed>", plus "_<sensor label>" when the plan has several sensors,
+  // and "_k<robots>" for a fleet run: the run's folder under DIR/runs/.
   std::string id;
+  // 0: one robot in-process (shared/exploration); K >= 1: `fleetmap sim` with K agents.
+  std::size_t robots = 0;
+  // What the reports group by: the strategy, with ", K robots" for a fleet run.
+  std::string Label() const;
 };
 
 // The command-line names of `fleetmap explore` (paper, paper-glimpse, paper-predicted,
@@ -76,7 +88,7 @@ std::vector<std::string> ExpandWorldPaths(const std::vector<std::string>& paths)
 std::vector<SensorVariant> SensorVariants(const BenchRequest& request);
 
 // Checks the request (names the flag at fault) and lists its runs, worlds outermost, then
-// sensors, strategies and seeds.
+// sensors, strategies, seeds and fleet sizes.
 std::vector<RunSpec> PlanRuns(const BenchRequest& request);
 
 }  // namespace fleetmap::bench

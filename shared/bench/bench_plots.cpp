@@ -11,7 +11,7 @@ namespace {
 
 // "strategy" or "strategy / sensor" when the results hold several sensor set-ups.
 std::string CurveKey(const RunResult& r, bool with_sensor) {
-  return with_sensor ? r.spec.strategy + " / " + r.spec.sensor.Label() : r.spec.strategy;
+  return with_sensor ? r.spec.Label() + " / " + r.spec.sensor.Label() : r.spec.Label();
 }
 
 std::vector<LegendEntry> Legend(const std::vector<RunGroup>& groups) {
@@ -97,7 +97,7 @@ viz::SvgDocument SensorStudyPlot(const std::vector<RunResult>& results, StudyMet
   std::vector<std::string> order;
   for (const RunResult& r : results) {
     const std::string key =
-        by_fov ? r.spec.strategy + ", range " + Fixed(r.range_m, 1) + " m" : r.spec.strategy;
+        by_fov ? r.spec.Label() + ", range " + Fixed(r.range_m, 1) + " m" : r.spec.Label();
     if (!curves.contains(key)) order.push_back(key);
     const double y = metric == StudyMetric::kDistance
                          ? r.metrics.distance_m

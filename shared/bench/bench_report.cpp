@@ -50,7 +50,13 @@ std::vector<std::string> Row(const RunResult& r) {
           std::to_string(m.matches_attempted),
           std::to_string(m.free_edges.size()),
           FreeEdgeVerdicts(m),
-          Num(r.seconds)};
+          Num(r.seconds),
+          std::to_string(s.robots),
+          Num(r.fleet.latency_ms_median),
+          Num(r.fleet.latency_ms_p99),
+          Num(r.fleet.planner_cpu_ms_per_decision),
+          Num(r.fleet.planner_rss_mib),
+          Num(r.fleet.agent_rss_mib_max)};
 }
 
 std::string Line(const std::vector<std::string>& fields) {
@@ -60,6 +66,14 @@ std::string Line(const std::vector<std::string>& fields) {
 }
 
 }  // namespace
+
+nlohmann::json FleetJson(const FleetFigures& f) {
+  return {{"latency_ms_median", f.latency_ms_median},
+          {"latency_ms_p99", f.latency_ms_p99},
+          {"planner_cpu_ms_per_decision", f.planner_cpu_ms_per_decision},
+          {"planner_rss_mib", f.planner_rss_mib},
+          {"agent_rss_mib_max", f.agent_rss_mib_max}};
+}
 
 const std::vector<std::string>& RunsCsvColumns() {
   static const std::vector<std::string> kColumns = {"id",
@@ -95,7 +109,13 @@ const std::vector<std::string>& RunsCsvColumns() {
                                                     "matches_attempted",
                                                     "free_edges_left",
                                                     "free_edge_verdicts",
-                                                    "seconds"};
+                                                    "seconds",
+                                                    "robots",
+                                                    "latency_ms_median",
+                                                    "latency_ms_p99",
+                                                    "planner_cpu_ms_per_decision",
+                                                    "planner_rss_mib",
+                                                    "agent_rss_mib_max"};
   return kColumns;
 }
 
@@ -146,6 +166,8 @@ nlohmann::json RunsJson(const std::vector<RunResult>& results) {
                     {"seconds", r.seconds},
                     {"timed_out", r.timed_out},
                     {"error", r.error},
+                    {"robots", r.spec.robots},
+                    {"fleet", FleetJson(r.fleet)},
                     {"metrics", exploration::MetricsToJson(r.metrics)},
                     {"decisions", decisions}});
   }

@@ -28,9 +28,12 @@ std::string FreeEdgeVerdicts(const exploration::RunMetrics& metrics);
 // runs.json: {"runs": [{id, world, world_path, strategy, seed, sensor (label), sensor_path,
 // sensor_fov_override_deg, sensor_range_override_m, fov_deg, range_m (the laser used),
 // matching, odometry_noise, odometry_noise_scale, max_steps, max_seconds, seconds, timed_out,
-// error, metrics (the run's metrics.json), decisions: [[regions, ms], ...]}, ...]};
-// bench_load.hpp reads it back.
+// error, robots (0: in-process), fleet (FleetJson), metrics (the run's metrics.json),
+// decisions: [[regions, ms], ...]}, ...]}; bench_load.hpp reads it back.
 nlohmann::json RunsJson(const std::vector<RunResult>& results);
+
+// A fleet run's FleetFigures under their field names (zeros for an in-process run).
+nlohmann::json FleetJson(const FleetFigures& figures);
 
 // decision_ms_vs_regions.csv: regions_lo, regions_hi (exclusive), decisions, mean_regions,
 // median_ms, p90_ms, max_ms.

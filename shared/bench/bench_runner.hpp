@@ -24,6 +24,16 @@ struct DecisionSample {
   double ms = 0.0;
 };
 
+// What a fleet run (`fleetmap sim`, RunSpec::robots > 0) measured beyond the exploration
+// metrics (issue 4, section 6), from its metrics.json.
+struct FleetFigures {
+  double latency_ms_median = 0.0;  // a region's reception to the next assignment
+  double latency_ms_p99 = 0.0;
+  double planner_cpu_ms_per_decision = 0.0;  // user + system CPU of the planner process
+  double planner_rss_mib = 0.0;              // peak resident memory
+  double agent_rss_mib_max = 0.0;            // of the largest agent process
+};
+
 // Everything the reports need about one finished run.
 struct RunResult {
   RunSpec spec;
@@ -33,6 +43,7 @@ struct RunResult {
   double range_m = 0.0;
   double seconds = 0.0;    // wall time of the whole run
   bool timed_out = false;  // stopped by the spec's max_seconds (outcome NOK)
+  FleetFigures fleet;      // fleet runs only
   // Set when the run could not be set up (e.g. no free start pose); outcome is then "ERROR".
   std::string error;
 };

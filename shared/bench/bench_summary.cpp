@@ -45,11 +45,11 @@ std::vector<std::string> StatRow(const std::vector<std::string>& lead, const Gro
 std::string StrategyTable(const std::vector<RunResult>& results) {
   MarkdownRows rows;
   for (const RunGroup& g : GroupRuns(results, [](const RunResult& r) {
-         return r.spec.strategy + "\n" + r.spec.sensor.Label();
+         return r.spec.Label() + "\n" + r.spec.sensor.Label();
        })) {
     const GroupStats s = Summarise(g.runs);
     const RunSpec& spec = g.runs.front()->spec;
-    rows.push_back(Concat(StatRow({spec.strategy, spec.sensor.Label()}, s),
+    rows.push_back(Concat(StatRow({spec.Label(), spec.sensor.Label()}, s),
                           {N(s.sensing_total), Fixed(s.seconds, 0)}));
   }
   return "## Per strategy, all worlds\n\nMeans per run (coverage also its minimum); distances "
@@ -63,11 +63,11 @@ std::string StrategyTable(const std::vector<RunResult>& results) {
 std::string WorldTable(const std::vector<RunResult>& results) {
   MarkdownRows rows;
   for (const RunGroup& g : GroupRuns(results, [](const RunResult& r) {
-         return r.spec.world_name + "\n" + r.spec.strategy + "\n" + r.spec.sensor.Label();
+         return r.spec.world_name + "\n" + r.spec.Label() + "\n" + r.spec.sensor.Label();
        })) {
     const RunSpec& spec = g.runs.front()->spec;
     rows.push_back(
-        StatRow({spec.world_name, spec.strategy, spec.sensor.Label()}, Summarise(g.runs)));
+        StatRow({spec.world_name, spec.Label(), spec.sensor.Label()}, Summarise(g.runs)));
   }
   return "## Per world and strategy\n\n" +
          MarkdownTable(Concat({"world", "strategy", "sensor"}, kStatHeader), rows);
@@ -96,6 +96,7 @@ std::string SummaryMarkdown(const std::vector<RunResult>& results, const Summary
   for (const std::string& n : Concat(context.notes, SettingsLines(results))) out += "- " + n + "\n";
   out += "\n";
   out += StrategyTable(results);
+  out += FleetTable(results);
   out += SensorStudyTable(results);
   out += SensingComparison(results);
   out += WorldTable(results);

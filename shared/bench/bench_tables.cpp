@@ -1,5 +1,6 @@
 #include "shared/bench/bench_tables.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "shared/bench/bench_report.hpp"
@@ -16,7 +17,7 @@ std::string N(std::size_t n) {
 // The strategies in the order they first appear.
 std::vector<std::string> Strategies(const std::vector<RunResult>& results) {
   std::vector<std::string> out;
-  for (const RunGroup& g : GroupRuns(results, [](const RunResult& r) { return r.spec.strategy; }))
+  for (const RunGroup& g : GroupRuns(results, [](const RunResult& r) { return r.spec.Label(); }))
     out.push_back(g.key);
   return out;
 }
@@ -52,7 +53,7 @@ std::string SensingComparison(const std::vector<RunResult>& results) {
                 std::to_string(r.spec.seed);
        })) {
     std::map<std::string, const exploration::RunMetrics*> by_strategy;
-    for (const RunResult* r : g.runs) by_strategy[r->spec.strategy] = &r->metrics;
+    for (const RunResult* r : g.runs) by_strategy[r->spec.Label()] = &r->metrics;
     const RunSpec& spec = g.runs.front()->spec;
     std::vector<std::string> row = {spec.world_name, spec.sensor.Label(), N(spec.seed)};
     const auto first = by_strategy.find(strategies[0]);
@@ -91,14 +92,14 @@ std::string SensorStudyTable(const std::vector<RunResult>& results) {
     return "";
   MarkdownRows rows;
   for (const RunGroup& g : GroupRuns(results, [](const RunResult& r) {
-         return r.spec.strategy + "\n" + r.spec.sensor.Label();
+         return r.spec.Label() + "\n" + r.spec.sensor.Label();
        })) {
     const GroupStats s = Summarise(g.runs);
     const RunResult& r = *g.runs.front();
-    rows.push_back({r.spec.strategy, r.spec.sensor.Label(), Fixed(r.fov_deg, 0),
-                    Fixed(r.range_m, 1), N(s.runs), N(s.ok), Fixed(s.sensing_mean, 1),
-                    Fixed(s.distance_mean, 1), Fixed(s.rotation_mean, 1),
-                    Fixed(100.0 * s.coverage_mean, 2), Fixed(s.decision_median, 1)});
+    rows.push_back({r.spec.Label(), r.spec.sensor.Label(), Fixed(r.fov_deg, 0), Fixed(r.range_m, 1),
+                    N(s.runs), N(s.ok), Fixed(s.sensing_mean, 1), Fixed(s.distance_mean, 1),
+                    Fixed(s.rotation_mean, 1), Fixed(100.0 * s.coverage_mean, 2),
+                    Fixed(s.decision_median, 1)});
   }
   return "## Sensor study (paper section 5, question 3)\n\nMeans per run over the worlds and "
          "seeds.\n\n" +
@@ -133,6 +134,88 @@ std::string FailureTable(const std::vector<RunResult>& results) {
   return "## Runs short of OK with >= 99 %\n\n" +
          MarkdownTable({"run", "outcome", "coverage %", "C_r- violations / wall crossings",
                         "reason", "free edges left"},
+                       rows);
+}
+
+}  // namespace fleetmap::bench
+
+namespace fleetmap::bench {
+namespace {
+
+// Smallest over largest per-robot explored area (1 for one robot, 0 when none explored).
+double AreaShare(const exploration::RunMetrics& m) {
+  double lo = 0.0, hi = 0.0;
+  for (std::size_t i = 0; i < m.robots.size(); ++i) {
+    const double a = m.robots[i].explored_area_m2;
+    lo = i == 0 ? a : std::min(lo, a);
+    hi = std::max(hi, a);
+  }
+  return hi > 0.0 ? lo / hi : 0.0;
+}
+
+double LongestRobotDistance(const exploration::RunMetrics& m) {
+  double out = 0.0;
+  for (const exploration::RobotMetrics& r : m.robots) out = std::max(out, r.distance_m);
+  return out;
+}
+
+}  // namespace
+
+std::string FleetTable(const std::vector<RunResult>& results) {
+  MarkdownRows rows;
+  for (const RunResult& r : results) {
+    if (r.spec.robots == 0) continue;
+    const exploration::RunMetrics& m = r.metrics;
+    const FleetFigures& f = r.fleet;
+    rows.push_back({r.spec.world_name,
+                    r.spec.sensor.Label(),
+                    r.spec.strategy,
+                    N(r.spec.robots),
+                    m.outcome,
+                    Fixed(100.0 * m.coverage, 2),
+                    Fixed(m.distance_m, 1),
+                    Fixed(LongestRobotDistance(m), 1),
+                    N(m.sensing_operations),
+                    FixedOrDash(m.distance_to_90_m),
+                    FixedOrDash(m.distance_to_99_m),
+                    Fixed(m.overlap, 2),
+                    Fixed(AreaShare(m), 2),
+                    Fixed(100.0 * m.wall_error_m, 1),
+                    Fixed(m.decision_ms.median, 1),
+                    Fixed(f.planner_cpu_ms_per_decision, 1),
+                    Fixed(f.latency_ms_median, 1),
+                    Fixed(f.latency_ms_p99, 1),
+                    Fixed(f.planner_rss_mib, 0),
+                    Fixed(f.agent_rss_mib_max, 0),
+                    Fixed(r.seconds, 0)});
+  }
+  if (rows.empty()) return "";
+  return "## Fleet runs over DDS\n\nOne row per `fleetmap sim` run (a central_planner and K "
+         "robot_agent processes on this host). Distances to 90 / 99 % coverage are summed over "
+         "the fleet; overlap is the sum of the per-robot areas over the union, minus 1; area "
+         "share is the smallest over the largest per-robot explored area; latency runs from a "
+         "region's reception to the next assignment; RSS is the peak resident memory.\n\n" +
+         MarkdownTable({"world",
+                        "sensor",
+                        "strategy",
+                        "K",
+                        "outcome",
+                        "coverage %",
+                        "distance m",
+                        "longest robot m",
+                        "sensing ops",
+                        "d90 m",
+                        "d99 m",
+                        "overlap",
+                        "area share",
+                        "wall error cm",
+                        "decision ms median",
+                        "planner CPU ms / decision",
+                        "latency ms median",
+                        "latency ms p99",
+                        "planner RSS MiB",
+                        "largest agent RSS MiB",
+                        "wall s"},
                        rows);
 }
 

@@ -23,6 +23,11 @@ std::string SensorStudyTable(const std::vector<RunResult>& results);
 // number of regions reached.
 std::string DecisionTable(const std::vector<RunResult>& results, std::size_t width);
 
+// The fleet runs (RunSpec::robots > 0), one row each: the multi-robot benchmark of issue 4,
+// section 6 (distances, overlap, how evenly the map is shared, latency, planner CPU per
+// decision, memory per process). "" without fleet runs.
+std::string FleetTable(const std::vector<RunResult>& results);
+
 // Every run that did not end OK with >= 99 % coverage, or drove outside C_r- or through a
 // wall: outcome, coverage, reason and the free edges left by verdict.
 std::string FailureTable(const std::vector<RunResult>& results);

@@ -11,6 +11,7 @@
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -87,9 +88,17 @@ void LoadProfiles(const std::string& file) {
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(file, "Fast DDS XML profile file not found");
   }
+  // Fast DDS logs an error for every profile of a file loaded a second time (`fleetmap bench
+  // --robots` starts one progress monitor per run), so each file is loaded once per process.
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const std::string key = std::filesystem::weakly_canonical(file).string();
+  if (loaded.contains(key)) return;
   if (factory.load_XML_profiles_file(file) != ReturnCode::RETCODE_OK) {
     throw InputError(file, "Fast DDS rejected the XML profiles (its log names the element)");
   }
+  loaded.insert(key);
 }
 
 // Secure mode: records every remote writer's partitions as discovery announces them (access

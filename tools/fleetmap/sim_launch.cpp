@@ -12,6 +12,7 @@
 
 #include "shared/common/errors.hpp"
 #include "shared/dds/endpoints.hpp"
+#include "shared/world/reachable_space.hpp"
 #include "tools/fleetmap/child_process.hpp"
 #include "tools/fleetmap/dds_setup.hpp"
 
@@ -162,6 +163,20 @@ void AddUsage(const ChildProcess& planner, SimProcesses& out) {
 }
 
 }  // namespace
+
+std::vector<geometry::Pose2> SimStartPoses(const world::World& world, std::size_t robots,
+                                           std::uint64_t seed) {
+  std::vector<geometry::Pose2> out(world.start_poses.begin(),
+                                   world.start_poses.begin() +
+                                       std::min(robots, world.start_poses.size()));
+  if (out.size() < robots) {
+    out = world::PickStartPoses(world, robots, kSimRobotRadiusM, seed);
+    if (out.size() < robots)
+      throw ConfigError("--robots " + std::to_string(robots) + ": the world has room for only " +
+                        std::to_string(out.size()) + " separated start poses");
+  }
+  return out;
+}
 
 std::string JournalPath(const SimArgs& args) {
   return (fs::path(args.out_dir) / "planner.journal").string();

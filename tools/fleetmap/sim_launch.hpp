@@ -53,6 +53,14 @@ struct SimProcesses {
   double wall_seconds = 0.0;
 };
 
+// The robot radius of the simulated fleet (metres): start poses and the reachable free space.
+inline constexpr double kSimRobotRadiusM = 0.25;
+
+// The world's own start poses, or (when it has fewer than `robots`) poses picked with `seed`;
+// ConfigError when the world has no room for that many separated starts.
+std::vector<geometry::Pose2> SimStartPoses(const world::World& world, std::size_t robots,
+                                           std::uint64_t seed);
+
 // DIR/planner.journal: the planner's journal of the run.
 std::string JournalPath(const SimArgs& args);
 

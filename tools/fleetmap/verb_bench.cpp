@@ -1,9 +1,12 @@
 // `fleetmap bench` (issue 3, section 5): strategies x worlds x seeds x sensor set-ups side by
-// side on the in-process exploration loop. Writes DIR/runs.csv, DIR/runs.json, DIR/summary.md,
-// DIR/coverage_vs_distance.svg, DIR/coverage_vs_sensing.svg, DIR/decision_ms_vs_regions.svg
-// and .csv, the sensor-study plots when several sensor set-ups are given, and each run's
-// metrics.json and map.svg in DIR/runs/<id>/. One progress line per run. The first Ctrl-C
-// stops after the runs under way (what finished is written), a second one interrupts them.
+// side on the in-process exploration loop, or with --robots K,... (issue 4, section 6) as
+// `fleetmap sim` runs of K robot_agent processes and a central_planner over DDS, each on its
+// own DDS domain (consecutive ids from a fresh one in 100..219), with a fleet table. Writes
+// DIR/runs.csv, DIR/runs.json, DIR/summary.md, DIR/coverage_vs_distance.svg,
+// DIR/coverage_vs_sensing.svg, DIR/decision_ms_vs_regions.svg and .csv, the sensor-study plots when
+// several sensor set-ups are given, and each run's metrics.json and map.svg in DIR/runs/<id>/. One
+// progress line per run. The first Ctrl-C stops after the runs under way (what finished is
+// written), a second one interrupts them.
 // --report-from rebuilds the reports from earlier runs.json files without running.
 // Exit 0 when every run ended OK, 1 otherwise, 2 on bad flags or input.
 #include <spdlog/spdlog.h>
@@ -14,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <thread>
 
 #include "shared/bench/bench_files.hpp"
@@ -21,6 +25,7 @@
 #include "shared/bench/bench_summary.hpp"
 #include "shared/common/errors.hpp"
 #include "shared/world/load_world.hpp"
+#include "tools/fleetmap/fleet_bench_run.hpp"
 #include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/verbs.hpp"
 
@@ -69,10 +74,18 @@ void LogRun(std::size_t done, std::size_t total, const bench::RunResult& r) {
       m.decision_ms.median, r.seconds, m.reason);
 }
 
+// Fleet runs use DDS domains 100..219 (below dds_setup.hpp's kMaxDomainId), run i the i-th
+// after a fresh first one, so that runs in parallel never share a domain.
+constexpr std::uint32_t kFleetDomains = 120;
+std::uint32_t FleetDomain(std::uint32_t first, std::size_t run) {
+  return 100 + static_cast<std::uint32_t>((first - 100 + run) % kFleetDomains);
+}
+
 // Runs the plan on `jobs` threads; a slot stays empty for a run that was not started.
 std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, const Inputs& in,
                                      const BenchArgs& args) {
   std::vector<std::optional<bench::RunResult>> slots(runs.size());
+  const std::uint32_t first_domain = 100 + std::random_device{}() % kFleetDomains;
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex mutex;
@@ -83,9 +96,12 @@ std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, co
       if (i >= runs.size()) return;
       const std::string dir = OutputPath(OutputPath(args.out_dir, "runs"), runs[i].id);
       PrepareOutputDir(dir);
+      const world::World& world = in.worlds.at(runs[i].world_path);
+      const config::SensorConfig& sensors = in.sensors.at(runs[i].sensor.Label());
       bench::RunResult result =
-          bench::RunOne(runs[i], in.worlds.at(runs[i].world_path),
-                        in.sensors.at(runs[i].sensor.Label()), &g_stop_now, dir);
+          runs[i].robots > 0
+              ? RunFleet(runs[i], world, sensors, FleetDomain(first_domain, i), g_stop_now, dir)
+              : bench::RunOne(runs[i], world, sensors, &g_stop_now, dir);
       const std::lock_guard<std::mutex> lock(mutex);
       LogRun(++done, runs.size(), result);
       slots[i] = std::move(result);
@@ -188,6 +204,11 @@ void AddBenchVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--max-seconds", r.max_seconds,
                   "wall-clock budget per run, then NOK after the current step (0: none)")
       ->capture_default_str();
+  cmd->add_option("--robots", r.robots,
+                  "comma list of fleet sizes: each run becomes a `fleetmap sim` with K "
+                  "robot_agent processes over DDS (strategies paper-predicted, "
+                  "nearest-frontier, gain-distance; default strategy paper-predicted)")
+      ->delimiter(',');
   cmd->add_option("--jobs", args->jobs, "runs in parallel")->capture_default_str();
   cmd->add_option("--decision-bin", args->bin_width, "regions per bin of the decision-time curve")
       ->capture_default_str();
@@ -197,7 +218,12 @@ void AddBenchVerb(CLI::App& app, VerbRunner& run) {
       ->delimiter(',')
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out_dir, "output directory (created if missing)")->required();
-  cmd->callback([&run, args] { run = [args] { return RunBench(*args); }; });
+  cmd->callback([&run, args, cmd] {
+    // The in-process default strategies include the glimpse mode, which the fleet lacks.
+    if (!args->request.robots.empty() && cmd->count("--strategies") == 0)
+      args->request.strategies = {"paper-predicted"};
+    run = [args] { return RunBench(*args); };
+  });
 }
 
 }  // namespace fleetmap::cli

@@ -35,20 +35,6 @@ std::uint32_t FreshDomain() {
   return 100 + device() % 120;  // 100..219, below kMaxDomainId
 }
 
-std::vector<geometry::Pose2> StartPoses(const world::World& world, std::size_t robots,
-                                        std::uint64_t seed) {
-  std::vector<geometry::Pose2> out(world.start_poses.begin(),
-                                   world.start_poses.begin() +
-                                       std::min(robots, world.start_poses.size()));
-  if (out.size() < robots) {
-    out = world::PickStartPoses(world, robots, 0.25, seed);
-    if (out.size() < robots)
-      throw ConfigError("--robots " + std::to_string(robots) + ": the world has room for only " +
-                        std::to_string(out.size()) + " separated start poses");
-  }
-  return out;
-}
-
 // The scenario file's values for every setting not given as a flag (flags win).
 void ApplyScenario(const CLI::App& cmd, const std::string& path, SimArgs& args) {
   const config::SimScenario s = config::LoadSimScenario(path);
@@ -81,8 +67,8 @@ int RunSim(SimArgs args) {
                       std::to_string(kMaxDomainId));
   PrepareOutputDir(args.out_dir);
   std::filesystem::create_directories(std::filesystem::path(args.out_dir) / "logs");
-  const std::vector<geometry::Pose2> starts = StartPoses(world, args.robots, args.seed);
-  const geometry::MultiPolygon reachable = world::ReachableFreeSpace(world, starts, 0.25);
+  const std::vector<geometry::Pose2> starts = SimStartPoses(world, args.robots, args.seed);
+  const geometry::MultiPolygon reachable = world::ReachableFreeSpace(world, starts, kSimRobotRadiusM);
   spdlog::info("sim: {} with {} robots on DDS domain {} (time scale {}), outputs in {}",
                world.name, args.robots, *args.domain, args.time_scale, args.out_dir);
   g_sim_stop.store(false);

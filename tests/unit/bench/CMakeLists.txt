@@ -6,7 +6,7 @@ fleetmap_add_test(bench_test
 if(TARGET fleetmap)
   fleetmap_add_test(bench_cli_test
     SOURCES bench_cli_test.cpp
-    LINKS tinyxml2::tinyxml2 LABEL integration TIMEOUT 120)
-  add_dependencies(bench_cli_test fleetmap)
+    LINKS tinyxml2::tinyxml2 nlohmann_json::nlohmann_json LABEL integration TIMEOUT 240)
+  add_dependencies(bench_cli_test fleetmap central_planner robot_agent)
   target_compile_definitions(bench_cli_test PRIVATE FLEETMAP_BINARY="$<TARGET_FILE:fleetmap>")
 endif()

@@ -1,7 +1,8 @@
 // `fleetmap bench` end to end (issue 3, section 5): a tiny bench on two_rooms with two
 // strategies writes runs.csv with one row per run and the contract's columns, summary.md with
 // its tables, SVG figures that parse as XML and each run's folder, and --report-from rebuilds
-// the same runs.csv from runs.json; bad flags exit 2 with a message naming the flag.
+// the same runs.csv from runs.json; with --robots each run is a `fleetmap sim` over DDS; bad
+// flags exit 2 with a message naming the flag.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <tinyxml2.h>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -80,6 +82,44 @@ TEST(BenchCli, TwoRoomsTwoStrategiesWritesEveryOutput) {
   EXPECT_EQ(Read(kOut + "_report/runs.csv"), Read(kOut + "/runs.csv"));
 }
 
+// --robots (issue 4, section 6): every run is a real `fleetmap sim` (central_planner and K
+// robot_agent processes over DDS on loopback); runs.json keeps the fleet size, the per-robot
+// metrics, the fleet figures and the planner's decision times, and summary.md has the fleet table.
+TEST(BenchCli, FleetSizesRunAsSimsOverDds) {
+  const std::string out = kOut + "_fleet";
+  std::filesystem::remove_all(out);
+  const std::string log = std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/bench_cli_fleet.log";
+  const int rc = Bench("--robots 1,2 --worlds " + kSource + "/config/worlds/two_rooms.yaml " +
+                           "--no-odometry-noise --max-seconds 90 --jobs 2 --out " + out,
+                       log);
+  ASSERT_TRUE(rc == 0 || rc == 1) << Read(log);
+  std::ifstream in(out + "/runs.json");
+  ASSERT_TRUE(in) << Read(log);
+  const nlohmann::json runs = nlohmann::json::parse(in).at("runs");
+  ASSERT_EQ(runs.size(), 2u) << Read(log);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const nlohmann::json& r = runs.at(i);
+    const std::size_t k = i + 1;
+    EXPECT_EQ(r.at("id"), "two_rooms_paper-predicted_1_k" + std::to_string(k));
+    EXPECT_EQ(r.at("robots"), k);
+    EXPECT_EQ(r.at("error"), "") << Read(log);
+    const nlohmann::json& m = r.at("metrics");
+    EXPECT_EQ(m.at("robots").size(), k);
+    EXPECT_GT(m.at("coverage").get<double>(), 0.9) << r.at("id");
+    EXPECT_GT(r.at("fleet").at("latency_ms_median").get<double>(), 0.0);
+    EXPECT_GT(r.at("fleet").at("planner_rss_mib").get<double>(), 0.0);
+    EXPECT_GT(r.at("fleet").at("agent_rss_mib_max").get<double>(), 0.0);
+    EXPECT_FALSE(r.at("decisions").empty());
+    EXPECT_TRUE(std::filesystem::exists(out + "/runs/" + r.at("id").get<std::string>() + "/logs"));
+  }
+  const std::string md = Read(out + "/summary.md");
+  EXPECT_NE(md.find("## Fleet runs over DDS"), std::string::npos) << md;
+  EXPECT_NE(md.find("| two_rooms | default | paper-predicted | 2 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("| paper-predicted, 2 robots | default |"), std::string::npos) << md;
+  EXPECT_EQ(Read(log).find("XMLPARSER"), std::string::npos)
+      << "the DDS profiles must be loaded once per process: " << Read(log);
+}
+
 TEST(BenchCli, BadFlagsExitTwoNamingTheFlag) {
   const std::string log = std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/bench_cli_bad.log";
   const std::string world = " --worlds " + kSource + "/config/worlds/two_rooms.yaml";
@@ -90,6 +130,10 @@ TEST(BenchCli, BadFlagsExitTwoNamingTheFlag) {
   EXPECT_EQ(Bench("--worlds /nonexistent --out " + kOut + "_bad", log), 2);
   EXPECT_EQ(Bench(world + " --seeds one --out " + kOut + "_bad", log), 2);
   EXPECT_EQ(Bench(world, log), 2);  // --out missing
+  EXPECT_EQ(Bench(world + " --robots 0 --out " + kOut + "_bad", log), 2);
+  EXPECT_NE(Read(log).find("--robots: 0 is not in 1..64"), std::string::npos) << Read(log);
+  EXPECT_EQ(Bench(world + " --robots 2 --strategies paper --out " + kOut + "_bad", log), 2);
+  EXPECT_NE(Read(log).find("cannot run with --robots"), std::string::npos) << Read(log);
 }
 
 }  // namespace

@@ -17,6 +17,16 @@ namespace {
 
 const std::string kSource = FLEETMAP_SOURCE_DIR;
 
+// The ConfigError's message of PlanRuns(r), or "no error".
+std::string PlanError(const BenchRequest& r) {
+  try {
+    PlanRuns(r);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 BenchRequest TwoRooms() {
   BenchRequest r;
   r.worlds = {kSource + "/config/worlds/two_rooms.yaml"};
@@ -69,42 +79,71 @@ TEST(BenchPlan, LoadSensorVariantOverridesTheLaser) {
   EXPECT_THROW(LoadSensorVariant({"", 0.0, 0.01}), ConfigError);  // below range_min
 }
 
+TEST(BenchPlan, FleetSizesAreTheInnermostLoopWithTheirOwnIdsAndLabels) {
+  BenchRequest r = TwoRooms();
+  r.strategies = {"paper-predicted", "nearest-frontier"};
+  r.robots = {1, 4};
+  const std::vector<RunSpec> runs = PlanRuns(r);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].id, "two_rooms_paper-predicted_1_k1");
+  EXPECT_EQ(runs[1].id, "two_rooms_paper-predicted_1_k4");
+  EXPECT_EQ(runs[1].robots, 4u);
+  EXPECT_EQ(runs[0].Label(), "paper-predicted, 1 robot");
+  EXPECT_EQ(runs[3].Label(), "nearest-frontier, 4 robots");
+  const std::vector<RunSpec> single = PlanRuns(TwoRooms());
+  EXPECT_EQ(single.front().robots, 0u);
+  EXPECT_EQ(single.front().Label(), "paper");  // in-process runs keep the strategy's name
+}
+
+TEST(BenchPlan, FleetRequestsRefuseWhatTheSimCannotRun) {
+  BenchRequest r = TwoRooms();
+  r.strategies = {"paper-predicted"};
+  r.robots = {0};
+  EXPECT_NE(PlanError(r).find("--robots: 0 is not in 1..64"), std::string::npos) << PlanError(r);
+  r.robots = {2, 2};
+  EXPECT_NE(PlanError(r).find("--robots"), std::string::npos) << PlanError(r);
+  r.robots = {2};
+  r.strategies = {"paper"};  // the glimpse mode is in-process only
+  EXPECT_NE(PlanError(r).find("'paper' cannot run with --robots"), std::string::npos)
+      << PlanError(r);
+  r.strategies = {"paper-predicted"};
+  r.fovs_deg = {360};
+  EXPECT_NE(PlanError(r).find("--fov-deg"), std::string::npos) << PlanError(r);
+  r.fovs_deg.clear();
+  r.edge_change_m = 0.5;
+  EXPECT_NE(PlanError(r).find("--edge-change"), std::string::npos) << PlanError(r);
+  r.edge_change_m = 0.0;
+  EXPECT_EQ(PlanError(r), "no error");
+}
+
 TEST(BenchPlan, BadRequestsNameTheFlag) {
-  const auto message = [](const BenchRequest& r) {
-    try {
-      PlanRuns(r);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   BenchRequest r = TwoRooms();
   r.strategies = {"paper", "sideways"};
-  EXPECT_NE(message(r).find("--strategies: 'sideways'"), std::string::npos) << message(r);
+  EXPECT_NE(PlanError(r).find("--strategies: 'sideways'"), std::string::npos) << PlanError(r);
   r = TwoRooms();
   r.worlds = {"/nonexistent/world.yaml"};
-  EXPECT_NE(message(r).find("--worlds"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--worlds"), std::string::npos);
   r = TwoRooms();
   r.fovs_deg = {400};
-  EXPECT_NE(message(r).find("--fov-deg"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--fov-deg"), std::string::npos);
   r = TwoRooms();
   r.seeds = {1, 1};
-  EXPECT_NE(message(r).find("--seeds"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--seeds"), std::string::npos);
   r = TwoRooms();
   r.sensors = {"/nonexistent.yaml"};
-  EXPECT_NE(message(r).find("--sensors"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--sensors"), std::string::npos);
   r = TwoRooms();
   r.max_steps = 0;
-  EXPECT_NE(message(r).find("--max-steps"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--max-steps"), std::string::npos);
   r = TwoRooms();
   r.max_seconds = -1.0;
-  EXPECT_NE(message(r).find("--max-seconds"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--max-seconds"), std::string::npos);
   r = TwoRooms();
   r.edge_change_m = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message(r).find("--edge-change"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("--edge-change"), std::string::npos);
   r = TwoRooms();
   r.worlds.push_back(r.worlds.front());
-  EXPECT_NE(message(r).find("two worlds named"), std::string::npos);
+  EXPECT_NE(PlanError(r).find("two worlds named"), std::string::npos);
 }
 
 }  // namespace
