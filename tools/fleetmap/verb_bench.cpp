@@ -6,7 +6,8 @@
 // DIR/coverage_vs_sensing.svg, DIR/decision_ms_vs_regions.svg and .csv, the sensor-study plots when
 // several sensor set-ups are given, and each run's metrics.json and map.svg in DIR/runs/<id>/. One
 // progress line per run. The first Ctrl-C stops after the runs under way (what finished is
-// written), a second one interrupts them.
+// written), a second one interrupts them; fleet runs' processes get the terminal's Ctrl-C
+// themselves and stop at once (scored as interrupted).
 // --report-from rebuilds the reports from earlier runs.json files without running.
 // Exit 0 when every run ended OK, 1 otherwise, 2 on bad flags or input.
 #include <spdlog/spdlog.h>
