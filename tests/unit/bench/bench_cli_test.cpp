@@ -120,6 +120,25 @@ TEST(BenchCli, FleetSizesRunAsSimsOverDds) {
       << "the DDS profiles must be loaded once per process: " << Read(log);
 }
 
+// A fleet run that cannot start (no room for 64 separated robots in two_rooms) is one ERROR row
+// with the reason, not a crash or a lost benchmark: exit 1, every report written.
+TEST(BenchCli, AFleetRunThatCannotStartIsAnErrorRow) {
+  const std::string out = kOut + "_fleet_error";
+  std::filesystem::remove_all(out);
+  const std::string log = std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/bench_cli_fleet_error.log";
+  EXPECT_EQ(
+      Bench("--robots 64 --worlds " + kSource + "/config/worlds/two_rooms.yaml --out " + out, log),
+      1)
+      << Read(log);
+  std::ifstream in(out + "/runs.json");
+  ASSERT_TRUE(in) << Read(log);
+  const nlohmann::json run = nlohmann::json::parse(in).at("runs").at(0);
+  EXPECT_NE(run.at("error").get<std::string>().find("room for only"), std::string::npos)
+      << run.dump();
+  EXPECT_EQ(run.at("metrics").at("outcome"), "ERROR");
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.md"));
+}
+
 TEST(BenchCli, BadFlagsExitTwoNamingTheFlag) {
   const std::string log = std::string(FLEETMAP_TEST_OUTPUT_DIR) + "/bench_cli_bad.log";
   const std::string world = " --worlds " + kSource + "/config/worlds/two_rooms.yaml";
