@@ -7,10 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "shared/common/errors.hpp"
@@ -21,9 +24,21 @@ namespace fleetmap::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// VmHWM of /proc/<pid>/status in MiB (0 when unreadable, e.g. the process has ended).
+double PeakRssMiB(const std::string& pid) {
+  std::ifstream status("/proc/" + pid + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
+  return 0.0;
+}
+
+}  // namespace
+
 ChildProcess::ChildProcess(std::string name, const std::vector<std::string>& argv,
                            const std::string& log_path)
-    : name_(std::move(name)) {
+    : name_(std::move(name)), launcher_hwm_mib_(PeakRssMiB("self")) {
   const int log = open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (log < 0) throw InputError(log_path, "cannot open the log file of " + name_);
   posix_spawn_file_actions_t actions;
@@ -53,8 +68,11 @@ std::optional<int> ChildProcess::Poll() {
   if (status_ || pid_ <= 0) return status_;
   int raw = 0;
   struct rusage usage {};
+  sampled_hwm_mib_ = std::max(sampled_hwm_mib_, PeakRssMiB(std::to_string(pid_)));
   if (wait4(pid_, &raw, WNOHANG, &usage) != pid_) return std::nullopt;
-  max_rss_mib_ = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  const double ru_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  max_rss_mib_ =
+      ru_mib > launcher_hwm_mib_ + 0.5 || sampled_hwm_mib_ <= 0.0 ? ru_mib : sampled_hwm_mib_;
   const auto seconds = [](const timeval& t) {
     return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
   };

@@ -29,7 +29,10 @@ class ChildProcess {
   // Polls until the child ends or `timeout` passes.
   std::optional<int> WaitFor(std::chrono::milliseconds timeout);
   void Signal(int signal) const;
-  // The child's peak resident set size in MiB (getrusage's ru_maxrss), once it has ended.
+  // The child's peak resident set size in MiB, once it has ended. wait4's ru_maxrss is at least
+  // the launcher's own high-water mark when the child was spawned (Linux keeps the pre-exec
+  // mark, and posix_spawn shares the launcher's memory until exec), so when it is not above
+  // that mark the peak of the child's own VmHWM, sampled at every Poll, is used instead.
   std::optional<double> MaxRssMiB() const { return max_rss_mib_; }
   // The child's user + system CPU time in seconds, once it has ended.
   std::optional<double> CpuSeconds() const { return cpu_seconds_; }
@@ -41,6 +44,8 @@ class ChildProcess {
   pid_t pid_ = -1;
   std::optional<int> status_;
   std::optional<double> max_rss_mib_;
+  double launcher_hwm_mib_ = 0.0;  // the launcher's VmHWM just before the spawn
+  double sampled_hwm_mib_ = 0.0;   // the largest VmHWM of the child seen by Poll
   std::optional<double> cpu_seconds_;
 };
 
