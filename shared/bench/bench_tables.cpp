@@ -137,9 +137,6 @@ std::string FailureTable(const std::vector<RunResult>& results) {
                        rows);
 }
 
-}  // namespace fleetmap::bench
-
-namespace fleetmap::bench {
 namespace {
 
 // Smallest over largest per-robot explored area (1 for one robot, 0 when none explored).

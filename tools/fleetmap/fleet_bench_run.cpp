@@ -5,12 +5,10 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "shared/bench/bench_load.hpp"
-#include "shared/world/reachable_space.hpp"
 #include "tools/fleetmap/sim_launch.hpp"
 
 namespace fleetmap::cli {
@@ -36,15 +34,7 @@ SimArgs ArgsFor(const bench::RunSpec& spec, std::uint32_t domain, const std::str
   return a;
 }
 
-json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw std::runtime_error("no " + path.filename().string() + " in " +
-                             path.parent_path().string());
-  return json::parse(in);
-}
-
-// The figures of ScoreSim's metrics.json beyond the exploration metrics.
+// The figures of ScoreSim's metrics document beyond the exploration metrics.
 bench::FleetFigures FleetFrom(const json& metrics) {
   bench::FleetFigures f;
   const json latency = metrics.value("latency_ms", json::object());
@@ -79,22 +69,16 @@ bench::RunResult RunFleet(const bench::RunSpec& spec, const world::World& world_
     const SimArgs args = ArgsFor(spec, domain, dir);
     world::World world = world_in;
     if (world.name.empty()) world.name = spec.world_name;
-    fs::create_directories(fs::path(dir) / "logs");
-    const std::vector<geometry::Pose2> starts = SimStartPoses(world, spec.robots, spec.seed);
-    const geometry::MultiPolygon reachable =
-        world::ReachableFreeSpace(world, starts, kSimRobotRadiusM);
-    const SimProcesses processes =
-        LaunchAndSupervise(args, starts, geometry::Area(reachable), stop);
-    result.seconds = processes.wall_seconds;
-    result.timed_out = processes.timed_out;
-    if (ScoreSim(args, world, reachable, processes) == 2)
+    const SimRun run = RunAndScore(args, world, stop);
+    result.seconds = run.processes.wall_seconds;
+    result.timed_out = run.processes.timed_out;
+    if (run.score.exit_status == 2)
       throw std::runtime_error("the sim left no result (planner exit status " +
-                               std::to_string(processes.planner_status) + ", logs in " + dir +
+                               std::to_string(run.processes.planner_status) + ", logs in " + dir +
                                "/logs)");
-    const json metrics = ReadJson(fs::path(dir) / "metrics.json");
-    result.metrics = bench::MetricsFromJson(metrics);
-    result.fleet = FleetFrom(metrics);
-    result.decisions = DecisionsFrom(ReadJson(fs::path(dir) / "planner.json"));
+    result.metrics = bench::MetricsFromJson(run.score.metrics);
+    result.fleet = FleetFrom(run.score.metrics);
+    result.decisions = DecisionsFrom(run.score.planner);
   } catch (const std::exception& e) {
     result.error = e.what();
     result.metrics.outcome = "ERROR";

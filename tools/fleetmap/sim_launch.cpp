@@ -178,6 +178,17 @@ std::vector<geometry::Pose2> SimStartPoses(const world::World& world, std::size_
   return out;
 }
 
+SimRun RunAndScore(const SimArgs& args, const world::World& world, const std::atomic<bool>& stop) {
+  fs::create_directories(fs::path(args.out_dir) / "logs");
+  const std::vector<geometry::Pose2> starts = SimStartPoses(world, args.robots, args.seed);
+  const geometry::MultiPolygon reachable =
+      world::ReachableFreeSpace(world, starts, kSimRobotRadiusM);
+  SimRun run;
+  run.processes = LaunchAndSupervise(args, starts, geometry::Area(reachable), stop);
+  run.score = ScoreSim(args, world, reachable, run.processes);
+  return run;
+}
+
 std::string JournalPath(const SimArgs& args) {
   return (fs::path(args.out_dir) / "planner.journal").string();
 }

@@ -2,6 +2,8 @@
 // The two halves of `fleetmap sim` (verb_sim.cpp): launching and supervising the processes
 // (the planner, then K agents with their start poses; progress from the planner's status
 // topic; a clean stop at the end, on timeout or on the stop flag), and scoring what they wrote.
+#include <nlohmann/json.hpp>
+
 #include <atomic>
 #include <cstdint>
 #include <optional>
@@ -68,8 +70,24 @@ std::string JournalPath(const SimArgs& args);
 SimProcesses LaunchAndSupervise(const SimArgs& args, const std::vector<geometry::Pose2>& starts,
                                 double reachable_area_m2, const std::atomic<bool>& stop);
 
-// Reads the outputs, writes metrics.json and map.svg, returns the exit status of the verb.
-int ScoreSim(const SimArgs& args, const world::World& world,
-             const geometry::MultiPolygon& reachable, const SimProcesses& processes);
+// What ScoreSim made of a run: the verb's exit status, the metrics.json document it wrote and
+// the planner's planner.json as read (both null when the run left no result: status 2).
+struct SimScore {
+  int exit_status = 2;
+  nlohmann::json metrics;
+  nlohmann::json planner;
+};
+
+// Reads the outputs, writes metrics.json and map.svg.
+SimScore ScoreSim(const SimArgs& args, const world::World& world,
+                  const geometry::MultiPolygon& reachable, const SimProcesses& processes);
+
+// Both halves for a prepared `args` (domain set, output directory existing): DIR/logs, the
+// start poses (SimStartPoses), the reachable free space, the processes, then the score.
+struct SimRun {
+  SimProcesses processes;
+  SimScore score;
+};
+SimRun RunAndScore(const SimArgs& args, const world::World& world, const std::atomic<bool>& stop);
 
 }  // namespace fleetmap::cli

@@ -41,15 +41,15 @@ nlohmann::json LatencyJson(const nlohmann::json& planner) {
 
 }  // namespace
 
-int ScoreSim(const SimArgs& args, const world::World& world,
-             const geometry::MultiPolygon& reachable, const SimProcesses& processes) {
+SimScore ScoreSim(const SimArgs& args, const world::World& world,
+                  const geometry::MultiPolygon& reachable, const SimProcesses& processes) {
   SimResults results;
   try {
     results = ReadSimResults(args.out_dir, args.robots);
   } catch (const InputError& e) {
     spdlog::error("sim: no result: {} (planner exit status {})", e.what(),
                   processes.planner_status);
-    return 2;
+    return {};
   }
   const exploration::RunMetrics m = ComputeSimMetrics(results, world, reachable);
   nlohmann::json j = exploration::MetricsToJson(m);
@@ -84,7 +84,8 @@ int ScoreSim(const SimArgs& args, const world::World& world,
                m.outcome, m.reason, 100.0 * m.coverage, m.sensing_operations, m.distance_m,
                m.overlap, 100.0 * m.wall_error_m, processes.wall_seconds);
   spdlog::info("sim: wrote {}, map.svg (logs in logs/)", OutputPath(args.out_dir, "metrics.json"));
-  return m.outcome == "OK" && processes.planner_status == 0 ? 0 : 1;
+  return {m.outcome == "OK" && processes.planner_status == 0 ? 0 : 1, std::move(j),
+          std::move(results.planner)};
 }
 
 }  // namespace fleetmap::cli

@@ -66,19 +66,15 @@ int RunSim(SimArgs args) {
     throw ConfigError("--domain " + std::to_string(*args.domain) + ": must be <= " +
                       std::to_string(kMaxDomainId));
   PrepareOutputDir(args.out_dir);
-  std::filesystem::create_directories(std::filesystem::path(args.out_dir) / "logs");
-  const std::vector<geometry::Pose2> starts = SimStartPoses(world, args.robots, args.seed);
-  const geometry::MultiPolygon reachable = world::ReachableFreeSpace(world, starts, kSimRobotRadiusM);
   spdlog::info("sim: {} with {} robots on DDS domain {} (time scale {}), outputs in {}",
                world.name, args.robots, *args.domain, args.time_scale, args.out_dir);
   g_sim_stop.store(false);
   const auto previous_int = std::signal(SIGINT, OnSimSignal);
   const auto previous_term = std::signal(SIGTERM, OnSimSignal);
-  const SimProcesses processes = LaunchAndSupervise(args, starts, geometry::Area(reachable),
-                                                    g_sim_stop);
+  const SimRun run = RunAndScore(args, world, g_sim_stop);
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
-  return ScoreSim(args, world, reachable, processes);
+  return run.score.exit_status;
 }
 
 }  // namespace
