@@ -48,3 +48,4 @@ local_region:
   range_limit_m: 0           # 0: the laser's range_max
   arc_step_deg: 5
   corner_min_angle_deg: 30
+  depth_step_m: 0.05         # a FREE edge across a larger range step turns at the nearer range

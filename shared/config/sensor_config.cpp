@@ -62,6 +62,7 @@ void ReadLocalRegion(Fields& f, perception::LocalRegionOptions& o) {
   o.range_limit_m = f.Number("range_limit_m", o.range_limit_m, Range::AtLeast(0.0));
   o.arc_step_rad = f.Angle("arc_step", o.arc_step_rad, Range::OpenClosed(0, std::numbers::pi));
   o.corner_min_angle_rad = f.Angle("corner_min_angle", o.corner_min_angle_rad, Range::Closed(0, std::numbers::pi));
+  o.depth_step_m = f.Number("depth_step_m", o.depth_step_m, Range::AtLeast(0.0));
 }
 
 void ReadLandmarks(Fields& f, SensorConfig& c) {

@@ -64,6 +64,7 @@ class RegionPass {
   EdgeKind JoinKind(std::size_t j) const;
   bool WrapsClosed() const;
   void CloseSeam(std::size_t first);
+  void TurnAtDepthSteps();
 
   const LaserScan& scan_;
   const LineFitResult& fit_;
@@ -253,6 +254,50 @@ void RegionPass::CloseSeam(std::size_t first) {
   out_[first].in = WrapsClosed() && inside ? EdgeKind::kFull : EdgeKind::kFree;
 }
 
+// Removes vertices where the boundary runs out along a line and straight back (a turn onto the
+// ray of a field-of-view side): the spike has no area, and it would make the ring touch itself.
+// The edge left keeps the label of the one it lies on.
+std::vector<Vertex> DropSpikes(std::vector<Vertex> v) {
+  for (bool changed = true; changed && v.size() > 3;) {
+    changed = false;
+    for (std::size_t i = 0; i < v.size() && v.size() > 3; ++i) {
+      const std::size_t prev = (i + v.size() - 1) % v.size(), next = (i + 1) % v.size();
+      const Vec2 in = v[i].p - v[prev].p, out = v[next].p - v[i].p;
+      const bool back = in.dot(out) < 0.0 &&
+                        std::abs(Cross(in, out)) <= kCollinearEps * in.norm() * out.norm();
+      if (!back) continue;
+      // The remaining edge prev -> next lies on prev -> i when next falls short of i.
+      if (out.norm() <= in.norm()) v[next].in = v[i].in;
+      v.erase(v.begin() + long(i));
+      changed = true;
+    }
+  }
+  return v;
+}
+
+// Each FREE edge between vertices on different rays whose ranges differ by more than
+// depth_step_m gets a vertex at the nearer range on the farther vertex's ray: the region keeps
+// only what the nearer beam saw between the two rays. The vertex keeps the angular order, so
+// the polygon stays star-shaped from the robot.
+void RegionPass::TurnAtDepthSteps() {
+  if (!(o_.depth_step_m > 0.0) || out_.size() < 3) return;
+  std::vector<Vertex> turned;
+  turned.reserve(out_.size() + out_.size() / 2);
+  for (std::size_t i = 0; i < out_.size(); ++i) {
+    const Vertex& a = out_[(i + out_.size() - 1) % out_.size()];
+    const Vertex& b = out_[i];
+    const double ra = a.p.norm(), rb = b.p.norm();
+    const bool on_rays = ra > kDuplicateEps && rb > kDuplicateEps &&
+                         std::abs(Cross(a.p, b.p)) > kCollinearEps * ra * rb;
+    if (b.in == EdgeKind::kFree && on_rays && std::abs(ra - rb) > o_.depth_step_m) {
+      const Vec2 turn = rb > ra ? Vec2(b.p * (ra / rb)) : Vec2(a.p * (rb / ra));
+      turned.push_back({turn, EdgeKind::kFree});
+    }
+    turned.push_back(b);
+  }
+  out_ = DropSpikes(std::move(turned));
+}
+
 LocalRegion RegionPass::Run() {
   LocalRegion region;
   if (n_ == 0) return region;
@@ -270,6 +315,7 @@ LocalRegion RegionPass::Run() {
     }
   }
   if (full_) CloseSeam(first);
+  TurnAtDepthSteps();
   const bool sensible = std::any_of(out_.begin(), out_.end(), [this](const Vertex& v) {
     return v.p.norm() > o_.min_region_radius_m;
   });
@@ -305,8 +351,10 @@ LocalRegionBuilder::LocalRegionBuilder(LocalRegionOptions options) : options_(op
   if (!(o.arc_step_rad >= 1e-3) || !(o.arc_step_rad <= std::numbers::pi / 2))
     throw std::invalid_argument("LocalRegionBuilder: arc_step_rad must be in [1e-3, pi/2]");
   if (!(o.corner_min_angle_rad >= 0.0) || !std::isfinite(o.corner_min_angle_rad) ||
-      !(o.min_region_radius_m >= 0.0) || !std::isfinite(o.min_region_radius_m))
-    throw std::invalid_argument("LocalRegionBuilder: angles and radii must be finite, >= 0");
+      !(o.min_region_radius_m >= 0.0) || !std::isfinite(o.min_region_radius_m) ||
+      !(o.depth_step_m >= 0.0) || !std::isfinite(o.depth_step_m))
+    throw std::invalid_argument("LocalRegionBuilder: angles, radii and depth_step_m must be "
+                                "finite, >= 0");
 }
 
 LocalRegion LocalRegionBuilder::Build(const LaserScan& scan, const LineFitResult& fit) const {

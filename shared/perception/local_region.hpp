@@ -9,8 +9,9 @@
 // (small objects keep the region conservative), the range limit when nothing came back
 // (polygonised arcs), a centimetre for an invalid too-short reading. Neighbouring lines of one
 // cluster meet at their intersection (a FULL corner) when it lies between their rays; every
-// other join is FREE. Line end points are placed on their beam rays, so the polygon is
-// star-shaped from the origin and simple by construction (and checked with Validate).
+// other join is FREE, and turns at the nearer range across a depth step (depth_step_m). Line
+// end points are placed on their beam rays, so the polygon is star-shaped from the origin and
+// simple by construction (and checked with Validate).
 #include <cstddef>
 #include <cstdint>
 
@@ -29,6 +30,12 @@ struct LocalRegionOptions {
   double corner_min_angle_rad = 0.5235987756;  // 30 degrees
   // A region whose vertices all lie this close to the robot is kDegenerate (nothing usable).
   double min_region_radius_m = 0.05;
+  // Where neighbouring boundary vertices joined by a FREE edge differ in range by more than
+  // this (a depth step: a wall's end, a door jamb), the boundary turns at the nearer range onto
+  // the farther vertex's ray instead of cutting straight across. Neither beam saw the wedge
+  // beyond the nearer return, and a wall seen end-on lies in it (docs/benchmark.md, problem 2).
+  // 0: the straight chord.
+  double depth_step_m = 0.05;
 };
 
 enum class RegionStatus : std::uint8_t {

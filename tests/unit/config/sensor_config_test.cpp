@@ -119,7 +119,7 @@ landmarks:
     - {name: b, known_size_m: 0.7, mean: [1, 0], covariance: [[1, 0.5], [0.5, 2]]}
 line_fitter: {cluster_gap_m: 0.3, cluster_gap_ratio: 4, min_cluster_points: 5,
               split_distance_m: 0.07, min_line_points: 4}
-local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4}
+local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4, depth_step_m: 0.2}
 )";
   const SensorConfig c = ParseSensorConfig(yaml, "all.yaml");
   EXPECT_EQ(c.laser.num_beams, 91u);
@@ -158,6 +158,7 @@ local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4}
   EXPECT_EQ(c.local_region.range_limit_m, 5.0);
   EXPECT_NEAR(c.local_region.arc_step_rad, kPi / 18, 1e-12);
   EXPECT_EQ(c.local_region.corner_min_angle_rad, 0.4);
+  EXPECT_EQ(c.local_region.depth_step_m, 0.2);
 }
 
 TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
@@ -175,6 +176,7 @@ TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
   ExpectConfigError("landmarks: {threshold: 1.2}", "landmarks.threshold: must be in [0, 1], got 1.2");
   ExpectConfigError("line_fitter: {min_line_points: 1}", "line_fitter.min_line_points: must be >= 2, got 1");
   ExpectConfigError("local_region: {arc_step_deg: 0}", "local_region.arc_step_deg: must be in (0, 180], got 0");
+  ExpectConfigError("local_region: {depth_step_m: -0.1}", "local_region.depth_step_m: must be >= 0, got -0.1");
 }
 
 TEST(SensorConfigTest, UnknownKeysAndWrongTypesNameTheKeyAndLine) {

@@ -90,6 +90,43 @@ TEST(LocalRegionTest, CorridorDoorGapIsAFreeEdge) {
   EXPECT_GE(region.end_points, 4u);
 }
 
+// A wall seen end-on (a box from x = 2 to 5 beside the 0-degree beam, a far wall at x = 6):
+// the beams beside its end face pass it and return from 6 m. Neither saw the wedge beyond the
+// end face between their rays, and the wall lies in it (docs/benchmark.md, problem 2). The
+// straight FREE chord from the far return to the end face claimed part of the wall as seen
+// free space; the boundary now turns at the nearer range.
+TEST(LocalRegionTest, DepthStepsKeepTheUnseenWedgeBehindAWallEndOut) {
+  ScanSpec spec;
+  spec.angle_min = -std::numbers::pi / 2;
+  spec.angle_increment = Deg(1);
+  spec.beams = 181;
+  for (const double width : {0.1, 0.3}) {  // 3 returns (a dropped cluster) or a fitted line
+    const auto walls = [&] {
+      auto w = BoxWalls(2.0, 0.01, 5.0, 0.01 + width);
+      w.push_back({{6, -20}, {6, 20}});
+      return w;
+    }();
+    const LaserScan scan = CastScan(walls, spec);
+    const geometry::Vec2 inside_wall(3.0, 0.02), seen(1.5, 0.0), beside(5.0, -0.3);
+    const LocalRegion turned = BuildFor(scan);
+    ASSERT_EQ(turned.status, RegionStatus::kOk) << width;
+    ASSERT_EQ(geometry::Validate(turned.polygon), PolygonCheck::kOk) << width;
+    EXPECT_FALSE(geometry::Contains(turned.polygon.outer.vertices, inside_wall)) << width;
+    EXPECT_TRUE(geometry::Contains(turned.polygon.outer.vertices, seen)) << width;
+    EXPECT_TRUE(geometry::Contains(turned.polygon.outer.vertices, beside)) << width;
+    LocalRegionOptions chords;
+    chords.depth_step_m = 0.0;
+    const LocalRegion straight = BuildFor(scan, chords);
+    ASSERT_EQ(straight.status, RegionStatus::kOk) << width;
+    EXPECT_TRUE(geometry::Contains(straight.polygon.outer.vertices, inside_wall)) << width;
+    // The turn removes only the wedge: a sliver of less than a square metre.
+    const double lost = geometry::SignedArea(straight.polygon.outer.vertices) -
+                        geometry::SignedArea(turned.polygon.outer.vertices);
+    EXPECT_GT(lost, 0.0) << width;
+    EXPECT_LT(lost, 1.0) << width;
+  }
+}
+
 TEST(LocalRegionTest, RangeLimitCutsLinesIntoFreeArcs) {
   ScanSpec spec;
   spec.angle_min = -std::numbers::pi / 2;
@@ -161,6 +198,9 @@ TEST(LocalRegionTest, BadInputThrows) {
   EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
   bad = {};
   bad.range_limit_m = -1.0;
+  EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
+  bad = {};
+  bad.depth_step_m = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
 }
 

@@ -324,7 +324,7 @@ TEST(PlannerJournalReplay, AnAbortIsNotJournaled) {
 // into a fresh service, which must hold exactly what the live one holds, and go on exactly as
 // the live one does when both integrate the next regions.
 TEST(PlannerSnapshot, ASnapshotAtAnyDecisionRestoresTheIdenticalServiceThatGoesOnIdentically) {
-  TwoRoomsFleet fleet(2, 6, 2, 1.0);
+  TwoRoomsFleet fleet(2, 5, 2, 1.0);  // a seed whose run takes at least five decisions
   PlannerService& planner = *fleet.planner;
   const PlannerServiceOptions& options = fleet.options;
   const fs::path path = TempJournal("snapshot");
