@@ -37,7 +37,11 @@ profiles="$src/config/dds/fastdds_profiles.xml"
 client_xml="$src/config/dds/fastdds_discovery_client_ip.xml"
 world="$src/config/worlds/kth/50055647.world"   # the sim tests' KTH floor
 domain=42            # the fleet's default: nothing outside these namespaces can hear it
-time_scale=10        # slow enough that the run outlasts the cut
+# Slow enough that the run outlasts the cut and the agent's recovery: an agent silent for 10 s
+# recreates its participant, and one recreated just before its link came back hears nothing
+# until the next recreation, 10 s later. At 10 the exploration, faster since the depth-step turn
+# of the local region, ended 9 s after the link came back (21 Dec 2026).
+time_scale=5
 cut_s=10
 run_timeout_s=240    # per scenario
 tag="fmnet$$"         # fmnet<pid>-<host>: unique per run; see remove_stale below
