@@ -212,21 +212,27 @@ EdgeKind RegionPass::JoinKind(std::size_t j) const {
   return lines_[j - 1].link_next && inside ? EdgeKind::kFull : EdgeKind::kFree;
 }
 
-// Drops near-duplicate vertices and collinear vertices between equal labels; the label of an
-// edge travels with the vertex it arrives at, so labels stay aligned.
+// Drops near-duplicate vertices, collinear vertices between equal labels, and spikes: vertices
+// where the boundary runs out along a line and straight back (a depth-step turn onto the ray of
+// a field-of-view side), which have no area and make the ring touch itself. The label of an
+// edge travels with the vertex it arrives at, so labels stay aligned; the edge left by a spike
+// keeps the label of the one it lies on.
 geometry::LabelledRing Clean(std::vector<Vertex> v) {
   for (bool changed = true; changed && v.size() >= 3;) {
     changed = false;
     for (std::size_t i = 0; i < v.size() && v.size() >= 3; ++i) {
       const std::size_t prev = (i + v.size() - 1) % v.size(), next = (i + 1) % v.size();
-      const bool duplicate = (v[i].p - v[prev].p).norm() <= kDuplicateEps;
+      const Vec2 in = v[i].p - v[prev].p, out = v[next].p - v[i].p;
+      const bool duplicate = in.norm() <= kDuplicateEps;
       const bool collinear =
           v[next].in == v[i].in &&
           geometry::DistanceToSegment(v[i].p, {v[prev].p, v[next].p}) <= kCollinearEps;
-      if (duplicate || collinear) {
-        v.erase(v.begin() + long(i));
-        changed = true;
-      }
+      const bool spike = v.size() > 3 && in.dot(out) < 0.0 &&
+                         std::abs(Cross(in, out)) <= kCollinearEps * in.norm() * out.norm();
+      if (!(duplicate || collinear || spike)) continue;
+      if (spike && out.norm() <= in.norm()) v[next].in = v[i].in;  // prev -> next lies on prev -> i
+      v.erase(v.begin() + long(i));
+      changed = true;
     }
   }
   geometry::LabelledRing ring;
@@ -254,27 +260,6 @@ void RegionPass::CloseSeam(std::size_t first) {
   out_[first].in = WrapsClosed() && inside ? EdgeKind::kFull : EdgeKind::kFree;
 }
 
-// Removes vertices where the boundary runs out along a line and straight back (a turn onto the
-// ray of a field-of-view side): the spike has no area, and it would make the ring touch itself.
-// The edge left keeps the label of the one it lies on.
-std::vector<Vertex> DropSpikes(std::vector<Vertex> v) {
-  for (bool changed = true; changed && v.size() > 3;) {
-    changed = false;
-    for (std::size_t i = 0; i < v.size() && v.size() > 3; ++i) {
-      const std::size_t prev = (i + v.size() - 1) % v.size(), next = (i + 1) % v.size();
-      const Vec2 in = v[i].p - v[prev].p, out = v[next].p - v[i].p;
-      const bool back = in.dot(out) < 0.0 &&
-                        std::abs(Cross(in, out)) <= kCollinearEps * in.norm() * out.norm();
-      if (!back) continue;
-      // The remaining edge prev -> next lies on prev -> i when next falls short of i.
-      if (out.norm() <= in.norm()) v[next].in = v[i].in;
-      v.erase(v.begin() + long(i));
-      changed = true;
-    }
-  }
-  return v;
-}
-
 // Each FREE edge between vertices on different rays whose ranges differ by more than
 // depth_step_m gets a vertex at the nearer range on the farther vertex's ray: the region keeps
 // only what the nearer beam saw between the two rays. The vertex keeps the angular order, so
@@ -295,7 +280,7 @@ void RegionPass::TurnAtDepthSteps() {
     }
     turned.push_back(b);
   }
-  out_ = DropSpikes(std::move(turned));
+  out_ = std::move(turned);  // Clean drops the spikes of turns onto a field-of-view side
 }
 
 LocalRegion RegionPass::Run() {
