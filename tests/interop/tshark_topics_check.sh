@@ -16,7 +16,8 @@ profile=fleetmap_loopback_udp_only
 capture_exchange() {
   domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
   local base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
-  tshark -i lo -f "udp portrange $base-$((base + 249))" -w "$pcap" -a duration:30 >"$log" 2>&1 &
+  local top=$((base + 249 > 65535 ? 65535 : base + 249))   # domain 232 ends past the last port
+  tshark -i lo -f "udp portrange $base-$top" -w "$pcap" -a duration:30 >"$log" 2>&1 &
   local tshark_pid=$!
   for _ in $(seq 1 100); do
     grep -q "Capturing on" "$log" && break
