@@ -9,6 +9,7 @@
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -18,6 +19,7 @@
 #include <unordered_map>
 
 #include "shared/common/errors.hpp"
+#include "shared/dds/domain_ports.hpp"
 #include "shared/dds/return_code.hpp"
 
 namespace fleetmap::dds {
@@ -37,18 +39,46 @@ std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
   return text.str();
 }
 
+// The QoS the participant will be created with (its profile's, else the factory default).
+fdds::DomainParticipantQos QosToCreate(const ParticipantOptions& options) {
+  auto& factory = Factory();
+  fdds::DomainParticipantQos qos = factory.get_default_participant_qos();
+  if (!options.profile_name.empty() &&
+      factory.get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode::RETCODE_OK) {
+    throw DdsError("participant profile '" + options.profile_name + "' not loaded");
+  }
+  return qos;
+}
+
+// Throws DdsError when a participant with multicast discovery on the default locators could not
+// open its discovery receiver (domain_ports.hpp): Fast DDS would create it deaf without a word.
+// Discovery Server clients (the profile's, or ROS_DISCOVERY_SERVER's) and explicit multicast
+// locators are left to Fast DDS.
+void ThrowIfDiscoveryPortHeld(const fdds::DomainParticipantQos& qos, std::uint32_t domain) {
+  const auto& builtin = qos.wire_protocol().builtin;
+  if (builtin.discovery_config.discoveryProtocol !=
+          eprosima::fastrtps::rtps::DiscoveryProtocol_t::SIMPLE ||
+      !builtin.metatrafficMulticastLocatorList.empty() || std::getenv("ROS_DISCOVERY_SERVER")) {
+    return;
+  }
+  const auto& port = qos.wire_protocol().port;
+  DomainPortMapping mapping;
+  mapping.port_base = port.portBase;
+  mapping.domain_gain = port.domainIDGain;
+  mapping.participant_gain = port.participantIDGain;
+  mapping.offset_multicast_discovery = port.offsetd0;
+  mapping.offset_unicast_user = port.offsetd3;
+  if (auto problem = DiscoveryPortProblem(domain, mapping, 1000)) throw DdsError(*problem);
+}
+
 fdds::DomainParticipant* CreateRawParticipant(const ParticipantOptions& options,
                                               fdds::DomainParticipantListener* listener) {
   auto& factory = Factory();
   const auto domain = static_cast<fdds::DomainId_t>(options.domain_id);
+  ThrowIfDiscoveryPortHeld(QosToCreate(options), options.domain_id);
   if (options.security.Enabled()) {
     // The profile's QoS plus the security properties (file:// URIs, security.hpp).
-    fdds::DomainParticipantQos qos = factory.get_default_participant_qos();
-    if (!options.profile_name.empty() &&
-        factory.get_participant_qos_from_profile(options.profile_name, qos) !=
-            ReturnCode::RETCODE_OK) {
-      throw DdsError("participant profile '" + options.profile_name + "' not loaded");
-    }
+    fdds::DomainParticipantQos qos = QosToCreate(options);
     for (const auto& [name, value] : SecurityProperties(options.security)) {
       qos.properties().properties().emplace_back(name, value);
     }

@@ -2,11 +2,13 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "shared/common/errors.hpp"
+#include "shared/dds/domain_ports.hpp"
 #include "shared/dds/topics.hpp"
 
 namespace fleetmap::cli {
@@ -77,6 +79,28 @@ dds::ParticipantOptions FleetParticipantOptions(std::uint32_t domain,
   options.profiles_file = FindProfilesFile(profiles_flag);
   options.profile_name = ParticipantProfileName(participant_flag);
   return options;
+}
+
+std::vector<std::uint32_t> FreshDomainCandidates() {
+  const auto ephemeral = dds::EphemeralPortRange();
+  std::vector<std::uint32_t> domains = dds::DomainsOutsideEphemeralRange(
+      kMaxDomainId, kMaxFleetParticipants, ephemeral, {kFleetDomainId});
+  if (domains.empty()) {
+    throw ConfigError("no DDS domain has its ports outside this host's ephemeral port range " +
+                      std::to_string(ephemeral.first) + "-" + std::to_string(ephemeral.second) +
+                      " (/proc/sys/net/ipv4/ip_local_port_range): give --domain");
+  }
+  return domains;
+}
+
+std::uint32_t FreshDomain() {
+  const std::vector<std::uint32_t> candidates = FreshDomainCandidates();
+  const std::size_t first = std::random_device{}() % candidates.size();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const std::uint32_t domain = candidates[(first + i) % candidates.size()];
+    if (dds::UdpPortBindable(dds::DiscoveryPort(domain), false)) return domain;
+  }
+  return candidates[first];
 }
 
 dds::SecurityOptions FleetSecurityOptions(const std::string& keystore_flag,

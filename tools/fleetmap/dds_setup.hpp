@@ -8,6 +8,7 @@
 // Nothing here depends on CLI11, so central_planner and robot_agent can reuse it.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "shared/dds/participant.hpp"
 #include "shared/dds/topics.hpp"
@@ -18,6 +19,9 @@ namespace fleetmap::cli {
 inline constexpr std::uint32_t kFleetDomainId = dds::kDefaultFleetDomain;
 // Fast DDS' default port mapping (7400 + 250 * domain + offsets) fits below 65536 up to 232.
 inline constexpr std::uint32_t kMaxDomainId = 232;
+// Participants a fleet of one host may hold on one domain: 64 robots, the planner, the launcher's
+// monitor and a few inspection tools (the port span a fresh domain must keep clear).
+inline constexpr std::uint32_t kMaxFleetParticipants = 72;
 inline constexpr const char* kProfilesEnv = "FLEETMAP_DDS_PROFILES";
 inline constexpr const char* kParticipantProfileEnv = "FLEETMAP_DDS_PARTICIPANT_PROFILE";
 inline constexpr const char* kSecurityEnv = "FLEETMAP_DDS_SECURITY";
@@ -35,6 +39,16 @@ std::string ParticipantProfileName(const std::string& flag_value);
 dds::ParticipantOptions FleetParticipantOptions(std::uint32_t domain,
                                                 const std::string& profiles_flag,
                                                 const std::string& participant_flag);
+
+// The domains `fleetmap sim` and `fleetmap bench` choose from when no --domain is given: every
+// port of theirs outside Linux's ephemeral range (dds/domain_ports.hpp, problem 6 of
+// docs/benchmark.md), neither 0 nor kFleetDomainId. With the default range: 1..100 and 215..231.
+// Throws ConfigError when the host's range leaves none.
+std::vector<std::uint32_t> FreshDomainCandidates();
+
+// A random one of FreshDomainCandidates() that no process of this host uses now (its discovery
+// port is free); a random candidate when all are in use.
+std::uint32_t FreshDomain();
 
 // DDS-Security options (docs/security.md): the keystore is `keystore_flag`, else
 // $FLEETMAP_DDS_SECURITY, else none (security off); `identity` is the program's identity in it.

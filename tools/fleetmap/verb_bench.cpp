@@ -1,7 +1,7 @@
 // `fleetmap bench` (issue 3, section 5): strategies x worlds x seeds x sensor set-ups side by
 // side on the in-process exploration loop, or with --robots K,... (issue 4, section 6) as
 // `fleetmap sim` runs of K robot_agent processes and a central_planner over DDS, each on its
-// own DDS domain (consecutive ids from a fresh one in 100..219), with a fleet table. Writes
+// own DDS domain (consecutive ids from a fresh one, dds_setup.hpp), with a fleet table. Writes
 // DIR/runs.csv, DIR/runs.json, DIR/summary.md, DIR/coverage_vs_distance.svg,
 // DIR/coverage_vs_sensing.svg, DIR/decision_ms_vs_regions.svg and .csv, the sensor-study plots when
 // several sensor set-ups are given, and each run's metrics.json and map.svg in DIR/runs/<id>/. One
@@ -12,13 +12,13 @@
 // Exit 0 when every run ended OK, 1 otherwise, 2 on bad flags or input.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <random>
 #include <thread>
 
 #include "shared/bench/bench_files.hpp"
@@ -26,6 +26,7 @@
 #include "shared/bench/bench_summary.hpp"
 #include "shared/common/errors.hpp"
 #include "shared/world/load_world.hpp"
+#include "tools/fleetmap/dds_setup.hpp"
 #include "tools/fleetmap/fleet_bench_run.hpp"
 #include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/verbs.hpp"
@@ -75,18 +76,20 @@ void LogRun(std::size_t done, std::size_t total, const bench::RunResult& r) {
       m.decision_ms.median, r.seconds, m.reason);
 }
 
-// Fleet runs use DDS domains 100..219 (below dds_setup.hpp's kMaxDomainId), run i the i-th
-// after a fresh first one, so that runs in parallel never share a domain.
-constexpr std::uint32_t kFleetDomains = 120;
-std::uint32_t FleetDomain(std::uint32_t first, std::size_t run) {
-  return 100 + static_cast<std::uint32_t>((first - 100 + run) % kFleetDomains);
+// Fleet runs use the fresh-domain candidates (dds_setup.hpp: ports outside the ephemeral range),
+// run i the i-th after a fresh first one, so that runs in parallel never share a domain.
+std::uint32_t FleetDomain(const std::vector<std::uint32_t>& candidates, std::size_t first,
+                          std::size_t run) {
+  return candidates[(first + run) % candidates.size()];
 }
 
 // Runs the plan on `jobs` threads; a slot stays empty for a run that was not started.
 std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, const Inputs& in,
                                      const BenchArgs& args) {
   std::vector<std::optional<bench::RunResult>> slots(runs.size());
-  const std::uint32_t first_domain = 100 + std::random_device{}() % kFleetDomains;
+  const std::vector<std::uint32_t> domains = FreshDomainCandidates();
+  const std::size_t first_domain = static_cast<std::size_t>(
+      std::find(domains.begin(), domains.end(), FreshDomain()) - domains.begin());
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex mutex;
@@ -101,7 +104,7 @@ std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, co
       const config::SensorConfig& sensors = in.sensors.at(runs[i].sensor.Label());
       bench::RunResult result =
           runs[i].robots > 0
-              ? RunFleet(runs[i], world, sensors, FleetDomain(first_domain, i), g_stop_now, dir)
+              ? RunFleet(runs[i], world, sensors, FleetDomain(domains, first_domain, i), g_stop_now, dir)
               : bench::RunOne(runs[i], world, sensors, &g_stop_now, dir);
       const std::lock_guard<std::mutex> lock(mutex);
       LogRun(++done, runs.size(), result);

@@ -12,7 +12,6 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
-#include <random>
 
 #include "shared/common/errors.hpp"
 #include "shared/config/sim_scenario.hpp"
@@ -29,11 +28,6 @@ namespace {
 
 std::atomic<bool> g_sim_stop{false};
 extern "C" void OnSimSignal(int) { g_sim_stop.store(true); }
-
-std::uint32_t FreshDomain() {
-  std::random_device device;
-  return 100 + device() % 120;  // 100..219, below kMaxDomainId
-}
 
 // The scenario file's values for every setting not given as a flag (flags win).
 void ApplyScenario(const CLI::App& cmd, const std::string& path, SimArgs& args) {
@@ -91,7 +85,7 @@ void AddSimVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--out", args->out_dir, "output directory (created if missing)")->required();
   cmd->add_option("--seed", args->seed, "seed of the planner and the simulated sensors")
       ->capture_default_str();
-  cmd->add_option("--domain", args->domain, "DDS domain id (default: a fresh one in 100..219)");
+  cmd->add_option("--domain", args->domain, "DDS domain id (default: a fresh one whose ports lie outside the ephemeral range: 1..100, 215..231)");
   cmd->add_option("--config", args->config_path, "sensor configuration YAML");
   cmd->add_option("--strategy", args->strategy,
                   "paper-predicted, nearest-frontier or gain-distance")->capture_default_str();

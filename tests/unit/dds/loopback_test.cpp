@@ -5,6 +5,9 @@
 // bound to loopback (or a multicast group), none to 0.0.0.0 or the machine's real interface. Every
 // wait is bounded (a few seconds), then the test fails.
 #include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "shared/common/errors.hpp"
+#include "shared/dds/domain_ports.hpp"
 #include "shared/dds/endpoints.hpp"
 #include "shared/dds/participant.hpp"
 #include "shared/dds/topics.hpp"
@@ -36,6 +41,33 @@ ParticipantOptions LoopbackOptions() {
   options.profiles_file =
       std::string(FLEETMAP_SOURCE_DIR) + "/" + std::string(kProfilesFileRelative);
   return options;
+}
+
+// Problem 6 of docs/benchmark.md: a plain socket on the domain's discovery port (as any process's
+// ephemeral port may be) left Fast DDS deaf without a word; the participant now refuses.
+TEST(DdsLoopbackTest, AHeldDiscoveryPortIsAClearErrorNotADeafParticipant) {
+  const ParticipantOptions options = LoopbackOptions();
+  const std::uint32_t port = DiscoveryPort(options.domain_id);
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  ASSERT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)), 0)
+      << "port " << port << " is in use already";
+  try {
+    Participant deaf(options);
+    ADD_FAILURE() << "a participant was created while port " << port << " was held";
+  } catch (const DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("UDP port " + std::to_string(port)), std::string::npos)
+        << e.what();
+  }
+  close(fd);
+  Participant robot(options);
+  Participant planner(options);
+  Writer<messages::VisibilityRegion> writer(robot, kRegionTopic);
+  Reader<messages::VisibilityRegion> reader(planner, kRegionTopic);
+  EXPECT_TRUE(writer.WaitForReaders(1, kWait)) << "no match within 5 s once the port was free";
 }
 
 TEST(DdsLoopbackTest, RegionArrivesAndConvertsBackEqual) {
