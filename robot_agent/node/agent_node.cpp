@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "shared/dds/endpoints.hpp"
+#include "shared/dds/network_interfaces.hpp"
 
 namespace fleetmap::agent {
 
@@ -69,7 +70,8 @@ AgentNode::AgentNode(AgentService& service, AgentNodeOptions options)
       last_contact_(Clock::now()),
       last_state_(Clock::now()),
       last_status_(Clock::time_point::min()),
-      outbox_(options_.outbox) {
+      outbox_(options_.outbox),
+      participant_interfaces_(dds::NetworkInterfaceFingerprint()) {
   if (!(options_.time_scale > 0.0)) throw std::invalid_argument("agent: time_scale must be > 0");
 }
 
@@ -246,7 +248,7 @@ std::vector<messages::VisibilityRegion> AgentNode::RebuildLink(
     return outbox_.All(Seconds());  // in order: the planner's acknowledgement is cumulative
   }
   if (writer_recreated_ && unacknowledged_rounds_ > kRoundsBeforeNewParticipant &&
-      recoveries_.participants < kMaxNewParticipants) {
+      counted_recreations_ < kMaxNewParticipants) {
     // Seen with DDS-Security on a loaded machine: the planner's region reader matched neither
     // this participant's first region writer nor the recreated one, while the planner's status
     // reached this agent and its state reached the planner. A new participant authenticates
@@ -256,28 +258,59 @@ std::vector<messages::VisibilityRegion> AgentNode::RebuildLink(
   return due;
 }
 
-std::vector<messages::VisibilityRegion> AgentNode::RecreateParticipant(const std::string& why) {
+std::vector<messages::VisibilityRegion> AgentNode::RecreateParticipant(const std::string& why,
+                                                                       bool counted) {
   endpoints_.reset();
+  participant_interfaces_ = dds::NetworkInterfaceFingerprint();
   endpoints_ = std::make_unique<Endpoints>(options_.participant, service_.robot_id());
   writer_recreated_ = false;
   unacknowledged_rounds_ = 0;
   participant_recreated_at_ = Clock::now();
   ++recoveries_.participants;
-  spdlog::warn("robot_agent {}: {}; DDS participant recreated ({} of at most {})",
-               service_.robot_id(), why, recoveries_.participants, kMaxNewParticipants);
+  if (counted) {
+    ++counted_recreations_;
+    spdlog::warn("robot_agent {}: {}; DDS participant recreated ({} of at most {})",
+                 service_.robot_id(), why, counted_recreations_, kMaxNewParticipants);
+  } else {
+    ++recoveries_.interface_changes;
+    spdlog::warn("robot_agent {}: {}; DDS participant recreated", service_.robot_id(), why);
+  }
   outbox_.Rearm();
   return outbox_.All(Seconds());
 }
 
+std::optional<std::string> AgentNode::ChangedInterfaces() {
+  const auto now = Clock::now();
+  if (now - interfaces_checked_at_ < kInterfaceCheckPeriod) return std::nullopt;
+  interfaces_checked_at_ = now;
+  std::string now_seen = dds::NetworkInterfaceFingerprint();
+  if (now_seen == participant_interfaces_) return std::nullopt;
+  return now_seen;
+}
+
 void AgentNode::RecoverFromPlannerSilence() {
+  const auto now = Clock::now();
+  if (last_status_ == Clock::time_point::min()) return;
+  // Seen in netns_fleet_test: a participant recreated while the robot's link was down (47 ms
+  // before it came back) never heard the planner, since Fast DDS lists interfaces only at
+  // creation. The planner silent, a participant that misses an interface is replaced at once.
+  if (now - last_status_ >= kSilenceBeforeInterfaceCheck &&
+      now - participant_recreated_at_ >= kSilenceBeforeInterfaceCheck) {
+    if (const std::optional<std::string> seen = ChangedInterfaces()) {
+      const std::string was = participant_interfaces_;
+      Republish(RecreateParticipant("the network interfaces changed from [" + was + "] to [" +
+                                        *seen + "] while the planner was silent",
+                                    false));
+      PublishState();
+      return;
+    }
+  }
   // Seen on a clean-clone CI run: after the planner was killed and restarted from its journal,
   // one agent never matched the new planner process (neither its status nor its assignments
   // arrived, and the planner never heard the agent's state) while the other agents did. A
   // planner heard before and silent this long gets a new participant of this agent, which
   // discovers it anew; one that is really gone costs at most kMaxNewParticipants of them.
-  const auto now = Clock::now();
-  if (last_status_ == Clock::time_point::min() || recoveries_.participants >= kMaxNewParticipants)
-    return;
+  if (counted_recreations_ >= kMaxNewParticipants) return;
   const auto since = std::max(last_status_, participant_recreated_at_);
   if (now - since < kPlannerSilenceBeforeNewParticipant) return;
   const auto silent = std::chrono::duration_cast<std::chrono::seconds>(now - last_status_);

@@ -43,6 +43,9 @@ struct AgentNodeOptions {
 struct LinkRecoveries {
   std::size_t region_writers = 0;  // region writers recreated
   std::size_t participants = 0;    // DDS participants recreated (every endpoint anew)
+  // Of those, the ones because the network interfaces changed while the planner was silent
+  // (not counted against kMaxNewParticipants: each follows an observed change).
+  std::size_t interface_changes = 0;
 };
 
 // Why the agent's loop ended.
@@ -95,10 +98,16 @@ class AgentNode {
   std::vector<messages::VisibilityRegion> RebuildLink(std::vector<messages::VisibilityRegion> due);
   // Deletes the participant and every endpoint, creates them anew; returns every pending
   // region (rearmed) to send again in order. `why` goes into the log.
-  std::vector<messages::VisibilityRegion> RecreateParticipant(const std::string& why);
+  // `counted`: the recreation counts against kMaxNewParticipants.
+  std::vector<messages::VisibilityRegion> RecreateParticipant(const std::string& why,
+                                                              bool counted = true);
   // A new participant when the planner, heard before, has been silent for
-  // kPlannerSilenceBeforeNewParticipant (since the last new participant, too).
+  // kPlannerSilenceBeforeNewParticipant (since the last new participant, too), or silent for
+  // kSilenceBeforeInterfaceCheck while the network interfaces differ from the participant's.
   void RecoverFromPlannerSilence();
+  // The interfaces' fingerprint (dds/network_interfaces.hpp) when it differs from the one the
+  // participant was created with; read at most every kInterfaceCheckPeriod.
+  std::optional<std::string> ChangedInterfaces();
   void SleepRobotTime(double robot_seconds);
   bool Stopped() const;
   double Seconds() const;  // since the node started (the outbox's clock)
@@ -122,7 +131,14 @@ class AgentNode {
   static constexpr std::size_t kRoundsBeforeNewParticipant = 1;
   static constexpr std::size_t kMaxNewParticipants = 3;
   static constexpr std::chrono::seconds kPlannerSilenceBeforeNewParticipant{10};
+  // The participant's lease (config/dds/fastdds_profiles.xml): silent this long, the planner
+  // has dropped this participant, and a participant that misses an interface is replaced.
+  static constexpr std::chrono::seconds kSilenceBeforeInterfaceCheck{2};
+  static constexpr std::chrono::milliseconds kInterfaceCheckPeriod{250};
   std::chrono::steady_clock::time_point participant_recreated_at_{};
+  std::string participant_interfaces_;  // the fingerprint when the participant was created
+  std::size_t counted_recreations_ = 0;  // against kMaxNewParticipants
+  std::chrono::steady_clock::time_point interfaces_checked_at_{};
   std::size_t unacknowledged_rounds_ = 0;
   bool writer_recreated_ = false;  // since the last acknowledgement
   std::optional<std::uint64_t> ladder_ack_;  // acknowledged_ sequence the count started from

@@ -39,7 +39,8 @@ nlohmann::json AgentReportJson(const AgentService& service, const std::string& e
           {"map_version", service.map_version()},
           {"regions_resent", regions_resent},
           {"link_recoveries", {{"region_writers", recoveries.region_writers},
-                               {"participants", recoveries.participants}}},
+                               {"participants", recoveries.participants},
+                               {"interface_changes", recoveries.interface_changes}}},
           {"wall_crossings", service.backend().WallCrossings()},
           {"trajectory", {{"true", Trajectory(service.true_trajectory())},
                           {"estimated", Trajectory(service.estimated_trajectory())}}}};

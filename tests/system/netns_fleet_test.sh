@@ -37,10 +37,10 @@ profiles="$src/config/dds/fastdds_profiles.xml"
 client_xml="$src/config/dds/fastdds_discovery_client_ip.xml"
 world="$src/config/worlds/kth/50055647.world"   # the sim tests' KTH floor
 domain=42            # the fleet's default: nothing outside these namespaces can hear it
-# Slow enough that the run outlasts the cut and the agent's recovery: an agent silent for 10 s
-# recreates its participant, and one recreated just before its link came back hears nothing
-# until the next recreation, 10 s later. At 10 the exploration, faster since the depth-step turn
-# of the local region, ended 9 s after the link came back (21 Dec 2026).
+# Slow enough that the run outlasts the cut and the agent's recovery. Before agents watched
+# their interfaces, one whose 10 s silence recreation fell just before its link came back heard
+# nothing until the next one, 10 s later, and at time scale 10 the run could end first (21 Dec
+# 2026); now the agent recreates its participant when the link is back (checked below).
 time_scale=5
 cut_s=10
 run_timeout_s=240    # per scenario
@@ -285,6 +285,17 @@ cut_and_heal() {
       "after link up"
   else
     fail "scenario $scenario: expected 'robot $robot heard again' within 60 s of link up, got none"
+  fi
+  # The agent saw its interface come back and made a participant that has it (Fast DDS lists
+  # interfaces only at creation).
+  local alog
+  alog="$(dirname "$plog")/robot_agent_$robot.log"
+  if grep -q "network interfaces changed from \[lo 127.0.0.1\] to \[eth0 " "$alog"; then
+    log "scenario $scenario: $(grep -o 'robot_agent [0-9]*: the network interfaces changed.*' \
+      "$alog" | tail -1)"
+  else
+    fail "scenario $scenario: expected robot_agent $robot to log its interfaces changing back to" \
+      "eth0 and a new participant, got: $(grep -c recreated "$alog") recreation(s)"
   fi
 }
 
