@@ -67,6 +67,7 @@ fleetmap::planner::PlannerServiceOptions ServiceOptions(const Args& args) {
   o.exploration.strategy = StrategyFlag(args.strategy);
   o.exploration.seed = args.seed;
   o.exploration.max_steps = args.max_steps;
+  if (sensors.robot.safety_margin_m) o.exploration.margin_m = *sensors.robot.safety_margin_m;
   o.exploration.selection.select.sensor = fleetmap::exploration::PlannerSensorModel(sensors);
   o.exploration.selection.select.mode = fleetmap::planner::PerceptionMode::kPredicted;
   o.expected_robots = args.robots;

@@ -1,5 +1,7 @@
 # The paper's robot (section 5): a Pioneer with a SICK LMS laser (180 degrees, one beam per
 # degree, 8 m used range, about 1 cm range noise) and a Sony EVI-30 camera for landmarks.
+robot:
+  safety_margin_m: 0.05      # C_r- keeps the radius (0.25 m) plus this from walls
 laser:
   num_beams: 181
   field_of_view_deg: 180

@@ -58,6 +58,11 @@ void ReadLineFitter(Fields& f, perception::LineFitterOptions& o) {
   o.min_line_points = std::size_t(f.Integer("min_line_points", (long long)o.min_line_points, Range::AtLeast(2)));
 }
 
+void ReadRobot(Fields& f, RobotBodyConfig& o) {
+  if (f.Has("safety_margin_m"))
+    o.safety_margin_m = f.Number("safety_margin_m", 0.0, Range::Closed(0.0, 1.0));
+}
+
 void ReadLocalRegion(Fields& f, perception::LocalRegionOptions& o) {
   o.range_limit_m = f.Number("range_limit_m", o.range_limit_m, Range::AtLeast(0.0));
   o.arc_step_rad = f.Angle("arc_step", o.arc_step_rad, Range::OpenClosed(0, std::numbers::pi));
@@ -95,6 +100,7 @@ void ReadSection(Fields& root, const char* key, Options& options, Reader read) {
 SensorConfig ParseSensorConfig(const std::string& yaml_text, const std::string& source) {
   Fields root = detail::ParseDocument(yaml_text, source);
   SensorConfig c;
+  ReadSection(root, "robot", c.robot, ReadRobot);
   ReadSection(root, "laser", c.laser, ReadLaser);
   ReadSection(root, "odometry", c.odometry, ReadOdometry);
   ReadSection(root, "camera", c.camera, ReadCamera);

@@ -8,6 +8,7 @@
 // Errors: fleetmap::InputError for unreadable files, YAML syntax, wrong types and unknown keys
 // ("<file>:<line>: <key path>: <message>"); fleetmap::ConfigError for values out of range
 // ("<file>: <key path>: must be >= 2, got 1").
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,15 @@
 
 namespace fleetmap::config {
 
+// The robot's body as the planner needs it (section `robot`). Unset values keep the planner's
+// defaults (exploration::ExplorationOptions).
+struct RobotBodyConfig {
+  // Clearance the safe region C_r- keeps beyond the robot radius (ExplorationOptions::margin_m).
+  std::optional<double> safety_margin_m;
+};
+
 struct SensorConfig {
+  RobotBodyConfig robot;
   sim::LaserSimOptions laser;
   sim::OdometryOptions odometry;
   sim::CameraOptions camera;

@@ -21,7 +21,12 @@ namespace fleetmap::exploration {
 // kPaperPredicted (perception predicted from the map); the baselines have no step 2.
 struct ExplorationOptions {
   double robot_radius_m = 0.25;
-  double margin_m = 0.05;           // safe region C_r- = erosion by radius + margin
+  // Safe region C_r- = erosion by radius + margin (YAML robot.safety_margin_m). Gaps narrower
+  // than 2 (radius + margin) are impassable although the coverage denominator (a disc of the
+  // radius) counts what lies behind them: 0510030941's band north of its rooms is behind a
+  // 0.57 m gap. 0.02 m reaches it, but with odometry noise 0.05 m mapped the demo floor better
+  // in 4 of 4 seeds (docs/benchmark.md, problem 7).
+  double margin_m = 0.05;
   std::size_t max_steps = 400;      // EXPLORATION iterations before giving up (NOK)
   std::uint64_t seed = 1;           // every random stream of the run derives from it
   planner::Strategy strategy = planner::Strategy::kPaperGlimpse;

@@ -101,6 +101,15 @@ TEST(SensorConfigTest, EmptyTextGivesTheDefaults) {
   EXPECT_EQ(c.camera.focal_px, sim::CameraOptions{}.focal_px);
   EXPECT_EQ(c.line_fitter.min_cluster_points, perception::LineFitterOptions{}.min_cluster_points);
   EXPECT_TRUE(c.landmark_classes.empty());
+  EXPECT_FALSE(c.robot.safety_margin_m.has_value());
+}
+
+TEST(SensorConfigTest, RobotSafetyMarginIsReadWhenGiven) {
+  const SensorConfig c = ParseSensorConfig("robot: {safety_margin_m: 0.02}", "robot.yaml");
+  ASSERT_TRUE(c.robot.safety_margin_m.has_value());
+  EXPECT_DOUBLE_EQ(*c.robot.safety_margin_m, 0.02);
+  EXPECT_DOUBLE_EQ(*LoadSensorConfig(kConfigDir + "/sensors/default.yaml").robot.safety_margin_m,
+                   0.05);
 }
 
 TEST(SensorConfigTest, EveryFieldIsParsed) {
@@ -177,6 +186,9 @@ TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
   ExpectConfigError("line_fitter: {min_line_points: 1}", "line_fitter.min_line_points: must be >= 2, got 1");
   ExpectConfigError("local_region: {arc_step_deg: 0}", "local_region.arc_step_deg: must be in (0, 180], got 0");
   ExpectConfigError("local_region: {depth_step_m: -0.1}", "local_region.depth_step_m: must be >= 0, got -0.1");
+  ExpectConfigError("robot: {safety_margin_m: -0.01}",
+                    "test.yaml: robot.safety_margin_m: must be in [0, 1], got -0.01");
+  ExpectConfigError("robot: {safety_margin_m: 2}", "robot.safety_margin_m: must be in [0, 1], got 2");
 }
 
 TEST(SensorConfigTest, UnknownKeysAndWrongTypesNameTheKeyAndLine) {

@@ -48,6 +48,25 @@ TEST(ExploreCli, TwoRoomsWritesTheContractOutputs) {
   EXPECT_TRUE(std::filesystem::file_size(kOut + "/map.svg") > 1000);
 }
 
+// robot.safety_margin_m reaches the planner: a 0.64 m door, mapped narrower from 3.5 m away,
+// is impassable to C_r- with the default 0.05 m margin and passable with 0.02 m.
+TEST(ExploreCli, TheSafetyMarginKeyDecidesWhetherANarrowDoorIsPassed) {
+  const std::string world = std::string(FLEETMAP_TEST_DATA_DIR) + "/worlds/narrow_door_064.yaml";
+  const auto coverage = [&](const std::string& margin) {
+    const std::string dir = kOut + "_margin_" + margin;
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/robot.yaml") << "robot:\n  safety_margin_m: " << margin << "\n";
+    EXPECT_EQ(Explore("--world " + world + " --out " + dir + " --config " + dir +
+                      "/robot.yaml --no-odometry-noise --no-matching"),
+              0)
+        << margin;
+    std::ifstream in(dir + "/metrics.json");
+    return nlohmann::json::parse(in)["coverage"].get<double>();
+  };
+  EXPECT_LT(coverage("0.05"), 0.7);
+  EXPECT_GT(coverage("0.02"), 0.99);
+}
+
 TEST(ExploreCli, MaxStepsOneGivesExitOne) {
   EXPECT_EQ(Explore("--world " + kSource + "/config/worlds/two_rooms.yaml --out " + kOut +
                     "_nok --max-steps 1"),
