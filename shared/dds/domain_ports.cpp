@@ -63,8 +63,7 @@ bool UdpPortBindable(std::uint32_t port, bool shared) {
 }
 
 std::optional<std::string> DiscoveryPortProblem(std::uint32_t domain,
-                                                const DomainPortMapping& mapping,
-                                                int patience_ms) {
+                                                const DomainPortMapping& mapping, int patience_ms) {
   const std::uint32_t port = DiscoveryPort(domain, mapping);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(patience_ms);
   while (!UdpPortBindable(port, true)) {
@@ -72,11 +71,13 @@ std::optional<std::string> DiscoveryPortProblem(std::uint32_t domain,
       const auto [low, high] = EphemeralPortRange();
       return "DDS domain " + std::to_string(domain) + ": UDP port " + std::to_string(port) +
              " (its discovery port, " + std::to_string(mapping.port_base) + " + " +
-             std::to_string(mapping.domain_gain) + " x domain) is held by a socket that does not "
+             std::to_string(mapping.domain_gain) +
+             " x domain) is held by a socket that does not "
              "share it, so this participant would never discover the others; see which process "
-             "holds it with `ss -uanp 'sport = :" + std::to_string(port) +
-             "'`, or use another domain (Linux hands out ports " + std::to_string(low) + "-" +
-             std::to_string(high) + " to any process: domains whose ports lie outside that range "
+             "holds it with `ss -uanp 'sport = :" +
+             std::to_string(port) + "'`, or use another domain (Linux hands out ports " +
+             std::to_string(low) + "-" + std::to_string(high) +
+             " to any process: domains whose ports lie outside that range "
              "avoid this)";
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fleetmap::dds {
@@ -39,10 +40,9 @@ std::pair<std::uint32_t, std::uint32_t> EphemeralPortRange();
 
 // The domains 1..max_domain whose whole port span (max_participants participants) lies outside
 // `ephemeral` and below 65536, in increasing order; `excluded` left out.
-std::vector<std::uint32_t> DomainsOutsideEphemeralRange(std::uint32_t max_domain,
-                                                        std::uint32_t max_participants,
-                                                        std::pair<std::uint32_t, std::uint32_t> ephemeral,
-                                                        const std::vector<std::uint32_t>& excluded);
+std::vector<std::uint32_t> DomainsOutsideEphemeralRange(
+    std::uint32_t max_domain, std::uint32_t max_participants,
+    std::pair<std::uint32_t, std::uint32_t> ephemeral, const std::vector<std::uint32_t>& excluded);
 
 // Whether a UDP socket can bind 0.0.0.0:port now. shared = true sets SO_REUSEADDR first, as
 // Fast DDS does for its discovery receivers: it then fails only when a socket that did not set
@@ -52,7 +52,7 @@ bool UdpPortBindable(std::uint32_t port, bool shared);
 
 // nullopt when a participant of `domain` can open its discovery receiver; otherwise the reason,
 // naming the port and what to do. Waits up to `patience_ms` for a transient holder to let go.
-std::optional<std::string> DiscoveryPortProblem(std::uint32_t domain, const DomainPortMapping& mapping,
-                                                int patience_ms);
+std::optional<std::string> DiscoveryPortProblem(std::uint32_t domain,
+                                                const DomainPortMapping& mapping, int patience_ms);
 
 }  // namespace fleetmap::dds

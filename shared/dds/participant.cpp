@@ -44,7 +44,8 @@ fdds::DomainParticipantQos QosToCreate(const ParticipantOptions& options) {
   auto& factory = Factory();
   fdds::DomainParticipantQos qos = factory.get_default_participant_qos();
   if (!options.profile_name.empty() &&
-      factory.get_participant_qos_from_profile(options.profile_name, qos) != ReturnCode::RETCODE_OK) {
+      factory.get_participant_qos_from_profile(options.profile_name, qos) !=
+          ReturnCode::RETCODE_OK) {
     throw DdsError("participant profile '" + options.profile_name + "' not loaded");
   }
   return qos;

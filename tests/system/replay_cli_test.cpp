@@ -204,7 +204,8 @@ TEST(ReplayCli, APlannerThatAcknowledgesNothingMakesTheAgentRecreateItsWriterThe
   ASSERT_TRUE(exit.has_value()) << ReadText(out / "agent.log");
   EXPECT_EQ(*exit, 0) << ReadText(out / "agent.log");
   const json report = ReadJson(out / "agent_1.json");
-  EXPECT_EQ(report["link_recoveries"], json({{"region_writers", 1}, {"participants", 2}, {"interface_changes", 0}}))
+  EXPECT_EQ(report["link_recoveries"],
+            json({{"region_writers", 1}, {"participants", 2}, {"interface_changes", 0}}))
       << report.dump();
   const std::string log = ReadText(out / "agent.log");
   EXPECT_NE(log.find("region writer recreated"), std::string::npos) << log;

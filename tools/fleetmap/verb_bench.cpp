@@ -87,9 +87,15 @@ std::uint32_t FleetDomain(const std::vector<std::uint32_t>& candidates, std::siz
 std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, const Inputs& in,
                                      const BenchArgs& args) {
   std::vector<std::optional<bench::RunResult>> slots(runs.size());
-  const std::vector<std::uint32_t> domains = FreshDomainCandidates();
-  const std::size_t first_domain = static_cast<std::size_t>(
-      std::find(domains.begin(), domains.end(), FreshDomain()) - domains.begin());
+  const bool fleet = std::any_of(runs.begin(), runs.end(), [](const bench::RunSpec& r) {
+    return r.robots > 0;
+  });
+  const std::vector<std::uint32_t> domains =
+      fleet ? FreshDomainCandidates() : std::vector<std::uint32_t>{};
+  const std::size_t first_domain =
+      fleet ? static_cast<std::size_t>(std::find(domains.begin(), domains.end(), FreshDomain()) -
+                                       domains.begin())
+            : 0;
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex mutex;
@@ -104,7 +110,8 @@ std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, co
       const config::SensorConfig& sensors = in.sensors.at(runs[i].sensor.Label());
       bench::RunResult result =
           runs[i].robots > 0
-              ? RunFleet(runs[i], world, sensors, FleetDomain(domains, first_domain, i), g_stop_now, dir)
+              ? RunFleet(runs[i], world, sensors, FleetDomain(domains, first_domain, i),
+                         g_stop_now, dir)
               : bench::RunOne(runs[i], world, sensors, &g_stop_now, dir);
       const std::lock_guard<std::mutex> lock(mutex);
       LogRun(++done, runs.size(), result);

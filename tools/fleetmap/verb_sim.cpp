@@ -85,7 +85,9 @@ void AddSimVerb(CLI::App& app, VerbRunner& run) {
   cmd->add_option("--out", args->out_dir, "output directory (created if missing)")->required();
   cmd->add_option("--seed", args->seed, "seed of the planner and the simulated sensors")
       ->capture_default_str();
-  cmd->add_option("--domain", args->domain, "DDS domain id (default: a fresh one whose ports lie outside the ephemeral range: 1..100, 215..231)");
+  cmd->add_option("--domain", args->domain,
+                  "DDS domain id (default: a fresh unused one whose ports lie outside Linux's "
+                  "ephemeral port range, e.g. 1..100, 215..231)");
   cmd->add_option("--config", args->config_path, "sensor configuration YAML");
   cmd->add_option("--strategy", args->strategy,
                   "paper-predicted, nearest-frontier or gain-distance")->capture_default_str();

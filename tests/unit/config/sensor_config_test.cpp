@@ -188,7 +188,8 @@ TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
   ExpectConfigError("local_region: {depth_step_m: -0.1}", "local_region.depth_step_m: must be >= 0, got -0.1");
   ExpectConfigError("robot: {safety_margin_m: -0.01}",
                     "test.yaml: robot.safety_margin_m: must be in [0, 1], got -0.01");
-  ExpectConfigError("robot: {safety_margin_m: 2}", "robot.safety_margin_m: must be in [0, 1], got 2");
+  ExpectConfigError("robot: {safety_margin_m: 2}",
+                    "robot.safety_margin_m: must be in [0, 1], got 2");
 }
 
 TEST(SensorConfigTest, UnknownKeysAndWrongTypesNameTheKeyAndLine) {
