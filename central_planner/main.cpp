@@ -23,6 +23,7 @@
 #include "shared/common/logging.hpp"
 #include "shared/config/sensor_config.hpp"
 #include "shared/exploration/exploration_json.hpp"
+#include "shared/exploration/exploration_options.hpp"
 #include "shared/exploration/sensor_model.hpp"
 #include "tools/fleetmap/output_files.hpp"
 #include "tools/fleetmap/program_flags.hpp"
@@ -67,7 +68,7 @@ fleetmap::planner::PlannerServiceOptions ServiceOptions(const Args& args) {
   o.exploration.strategy = StrategyFlag(args.strategy);
   o.exploration.seed = args.seed;
   o.exploration.max_steps = args.max_steps;
-  if (sensors.robot.safety_margin_m) o.exploration.margin_m = *sensors.robot.safety_margin_m;
+  fleetmap::exploration::ApplyRobotBody(sensors.robot, o.exploration);
   o.exploration.selection.select.sensor = fleetmap::exploration::PlannerSensorModel(sensors);
   o.exploration.selection.select.mode = fleetmap::planner::PerceptionMode::kPredicted;
   o.expected_robots = args.robots;

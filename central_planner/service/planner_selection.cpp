@@ -37,6 +37,7 @@ FleetAssignmentOptions AssignmentOptions(const PlannerServiceOptions& o) {
 std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& record) {
   const exploration::ExplorationOptions& o = options_.exploration;
   const map::UnionMap& m = map_.union_map();
+  bool narrow = false;  // this round's C_r- uses o.narrow_margin_m (ExplorationOptions)
   for (std::size_t round = 0, retries = 0;; ++round) {
     const std::vector<map::FreeEdge>& uf = unexplored_.Update(m.FreeEdges());
     record.free_edges = uf.size();
@@ -49,8 +50,9 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       return std::nullopt;
     }
     exploration::DecisionContext context;
-    exploration::BuildDecisionContext(m, {o.robot_radius_m, o.margin_m}, context,
-                                      &decision_memory_);
+    const double margin = exploration::DecisionMargin(o, narrow);
+    exploration::BuildDecisionContext(m, {o.robot_radius_m, margin}, context,
+                                      narrow ? &narrow_memory_ : &decision_memory_);
     const FleetAssignmentOptions fleet = AssignmentOptions(options_);
     if (context.planner == nullptr) {
       if (auto turn = TurnAroundGoal(context, fleet.max_escape_m, record)) return turn;
@@ -88,6 +90,10 @@ std::optional<messages::GoalAssignment> PlannerService::Select(DecisionRecord& r
       return out;
     }
     if (auto turn = TurnAroundGoal(context, fleet.max_escape_m, record)) return turn;
+    if (!narrow && exploration::NarrowMarginApplies(o)) {
+      narrow = true;  // the same decision through gaps only the narrow margin opens
+      continue;
+    }
     if (!o.strict_novalid && (DropUnobservable(uf, round) || retries++ < o.selection_retries ||
                               (searched && LeaveOutAll())))
       continue;

@@ -224,6 +224,7 @@ class PlannerService {
   exploration::UnexploredEdges unexplored_;
   Rng rng_;
   exploration::DecisionMemory decision_memory_;  // C_r-'s tiles and graph, last decision
+  exploration::DecisionMemory narrow_memory_;    // the same for narrow-margin retries
   std::map<std::uint32_t, FleetRobot> robots_;
   std::optional<Move> move_;
   std::uint32_t last_mover_ = 0;

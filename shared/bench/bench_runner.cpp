@@ -108,7 +108,7 @@ RunResult RunOne(const RunSpec& spec, const world::World& world,
   };
   std::atomic<bool> stop{false};  // polled by the loop after every step
   exploration::ExplorationOptions options = OptionsFor(spec);
-  if (sensors.robot.safety_margin_m) options.margin_m = *sensors.robot.safety_margin_m;
+  exploration::ApplyRobotBody(sensors.robot, options);
   options.stop_flag = &stop;
   try {
     exploration::ExplorationRun run(world, sensors, options);

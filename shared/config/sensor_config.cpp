@@ -61,6 +61,8 @@ void ReadLineFitter(Fields& f, perception::LineFitterOptions& o) {
 void ReadRobot(Fields& f, RobotBodyConfig& o) {
   if (f.Has("safety_margin_m"))
     o.safety_margin_m = f.Number("safety_margin_m", 0.0, Range::Closed(0.0, 1.0));
+  if (f.Has("narrow_margin_m"))
+    o.narrow_margin_m = f.Number("narrow_margin_m", 0.0, Range::Closed(-1.0, 1.0));
 }
 
 void ReadLocalRegion(Fields& f, perception::LocalRegionOptions& o) {

@@ -26,6 +26,9 @@ namespace fleetmap::config {
 struct RobotBodyConfig {
   // Clearance the safe region C_r- keeps beyond the robot radius (ExplorationOptions::margin_m).
   std::optional<double> safety_margin_m;
+  // The smaller margin a decision that found nothing is tried again with
+  // (ExplorationOptions::narrow_margin_m); negative: no retry.
+  std::optional<double> narrow_margin_m;
 };
 
 struct SensorConfig {

@@ -88,6 +88,7 @@ ExplorationRun::Sensed ExplorationRun::Sense(bool glimpse) {
 
 bool ExplorationRun::Decide(StepRecord& record, Decision& decision,
                             planner::SelectResult& selected) {
+  narrow_ = false;
   for (std::size_t retries = 0;;) {
     // 3. U_f <- ID_UNXP_AREAS(M).
     record.free_edges = unexplored_.Update(map_.union_map().FreeEdges()).size();
@@ -107,6 +108,10 @@ bool ExplorationRun::Decide(StepRecord& record, Decision& decision,
     record.selection = selected.ok() ? "selected" : planner::ToString(selected.status);
     if (selected.ok()) return true;
     if (TurnAroundWhenStuck(decision)) continue;
+    if (!narrow_ && NarrowMarginApplies(options_)) {
+      narrow_ = true;  // the same decision through gaps only the narrow margin opens
+      continue;
+    }
     if (!options_.strict_novalid &&
         (DropUnobservable() || retries++ < options_.selection_retries ||
          // SELECT_NEW_POS found nothing in every retry, although the separate check kept
@@ -205,6 +210,8 @@ void Validate(const ExplorationOptions& o) {
     throw std::invalid_argument("exploration: robot_radius_m must be > 0");
   if (!(o.margin_m >= 0.0 && std::isfinite(o.margin_m)))
     throw std::invalid_argument("exploration: margin_m must be >= 0");
+  if (!std::isfinite(o.narrow_margin_m))
+    throw std::invalid_argument("exploration: narrow_margin_m must be finite");
   if (o.max_steps == 0) throw std::invalid_argument("exploration: max_steps must be >= 1");
   if (!(o.edge_change_m >= 0.0 && std::isfinite(o.edge_change_m)))
     throw std::invalid_argument("exploration: edge_change_m must be >= 0");

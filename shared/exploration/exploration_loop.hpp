@@ -129,6 +129,8 @@ class ExplorationRun {
   ExplorationMap map_;
   Rng planner_rng_;
   DecisionMemory decision_memory_;  // C_r-'s tiles and graph from the last decision
+  DecisionMemory narrow_memory_;    // the same for the narrow margin's decisions
+  bool narrow_ = false;             // this decision uses options_.narrow_margin_m
   Outcome outcome_ = Outcome::kRunning;
   std::string reason_;
   std::vector<StepRecord> steps_;

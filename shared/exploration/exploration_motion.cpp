@@ -42,8 +42,8 @@ planner::SelectResult ExplorationRun::Select(Decision& decision) {
   glimpse_seconds_ = 0.0;
   glimpses_in_decision_ = 0;
   const map::UnionMap& m = map_.union_map();
-  BuildDecisionContext(m, {options_.robot_radius_m, options_.margin_m}, decision,
-                       &decision_memory_);
+  BuildDecisionContext(m, {options_.robot_radius_m, DecisionMargin(options_, narrow_)}, decision,
+                       narrow_ ? &narrow_memory_ : &decision_memory_);
   planner::SelectResult out;
   if (decision.planner == nullptr) {
     out.status = planner::SelectStatus::kNoValidCandidate;

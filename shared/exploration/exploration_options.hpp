@@ -11,6 +11,7 @@
 #include "central_planner/core/strategies.hpp"
 #include "central_planner/core/uncertainty.hpp"
 #include "robot_agent/core/perception_pipeline.hpp"
+#include "shared/config/sensor_config.hpp"
 #include "shared/map/union_map.hpp"
 
 namespace fleetmap::exploration {
@@ -24,9 +25,14 @@ struct ExplorationOptions {
   // Safe region C_r- = erosion by radius + margin (YAML robot.safety_margin_m). Gaps narrower
   // than 2 (radius + margin) are impassable although the coverage denominator (a disc of the
   // radius) counts what lies behind them: 0510030941's band north of its rooms is behind a
-  // 0.57 m gap. 0.02 m reaches it, but with odometry noise 0.05 m mapped the demo floor better
-  // in 4 of 4 seeds (docs/benchmark.md, problem 7).
+  // 0.57 m gap. 0.02 m everywhere reaches it, but with odometry noise 0.05 m mapped the demo
+  // floor better in 4 of 4 seeds, hence narrow_margin_m (docs/benchmark.md, problem 7).
   double margin_m = 0.05;
+  // A decision that finds no goal with margin_m is tried once more with this smaller margin
+  // (YAML robot.narrow_margin_m) before edges are given up, so that the robot takes a gap
+  // narrower than 2 (radius + margin_m) only when nothing else is left; its path stays inside
+  // that decision's C_r-. Negative: off.
+  double narrow_margin_m = 0.01;
   std::size_t max_steps = 400;      // EXPLORATION iterations before giving up (NOK)
   std::uint64_t seed = 1;           // every random stream of the run derives from it
   planner::Strategy strategy = planner::Strategy::kPaperGlimpse;
@@ -111,5 +117,21 @@ struct StepRecord {
   double gamma = 0.0;
   std::string selection;            // the selection's status or reason
 };
+
+// Whether a decision that found nothing is tried again with options.narrow_margin_m.
+inline bool NarrowMarginApplies(const ExplorationOptions& o) {
+  return o.narrow_margin_m >= 0.0 && o.narrow_margin_m < o.margin_m;
+}
+
+// The safe region's margin of a decision: narrow_margin_m on its narrow retry, else margin_m.
+inline double DecisionMargin(const ExplorationOptions& o, bool narrow) {
+  return narrow ? o.narrow_margin_m : o.margin_m;
+}
+
+// The sensor file's `robot` section (config/README.md) over the options' defaults.
+inline void ApplyRobotBody(const config::RobotBodyConfig& body, ExplorationOptions& o) {
+  if (body.safety_margin_m) o.margin_m = *body.safety_margin_m;
+  if (body.narrow_margin_m) o.narrow_margin_m = *body.narrow_margin_m;
+}
 
 }  // namespace fleetmap::exploration

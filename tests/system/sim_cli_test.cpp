@@ -72,6 +72,31 @@ TEST(SimCli, ThreeAgentsAndThePlannerExploreAKthFloor) {
   EXPECT_TRUE(NoProcessOfDomain(domain));
 }
 
+// The planner service's narrow retry (ExplorationOptions::narrow_margin_m; docs/benchmark.md,
+// problem 7): one robot over DDS, exact localisation, a 0.58 m door that C_r- with the 0.05 m
+// margin never passes. With the retry turned off (robot.narrow_margin_m: -1) the second room
+// stays unexplored (76 % measured); with the default retry the run covers it.
+TEST(SimCli, ThePlannerServiceTakesANarrowDoorOnlyWithItsNarrowRetry) {
+  const std::string world = std::string(FLEETMAP_TEST_DATA_DIR) + "/worlds/narrow_door_058.yaml";
+  const auto run = [&](const std::string& name, bool retry) {
+    const fs::path out = OutDir("narrow_door_" + name);
+    std::ofstream(out / "robot.yaml") << "robot:\n  narrow_margin_m: " << (retry ? "0.01" : "-1")
+                                      << "\n";
+    const std::uint32_t domain = RandomDomain();
+    cli::ChildProcess sim("fleetmap sim",
+                          {FLEETMAP_BINARY, "sim", "--world", world, "--robots", "1", "--out",
+                           out.string(), "--config", (out / "robot.yaml").string(), "--domain",
+                           std::to_string(domain), "--timeout", "120", "--no-odometry-noise",
+                           "--no-matching"},
+                          (out / "sim.log").string());
+    const json m = MetricsAfterExit0(sim, out);
+    EXPECT_EQ(m.value("safe_region_violations", 1), 0) << name;
+    return m.value("coverage", 0.0);
+  };
+  EXPECT_LT(run("off", false), 0.9);
+  EXPECT_GT(run("retry", true), 0.99);
+}
+
 // Pioneer-class odometry noise (config/sensors/default.yaml): the agents stay localised by
 // matching against the planner's map. The run depends on DDS timing, so the bounds separate a
 // run that ends with a usable map from one whose robots are lost (a lost robot leaves wall errors

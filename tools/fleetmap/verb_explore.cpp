@@ -94,7 +94,7 @@ int RunExplore(const ExploreArgs& args) {
   options.stop_flag = &g_stop;
   const config::SensorConfig sensors =
       args.config_path.empty() ? config::SensorConfig{} : config::LoadSensorConfig(args.config_path);
-  if (sensors.robot.safety_margin_m) options.margin_m = *sensors.robot.safety_margin_m;
+  exploration::ApplyRobotBody(sensors.robot, options);
   world::World world = world::LoadWorld(args.world_path);
   if (world.name.empty()) world.name = std::filesystem::path(args.world_path).stem().string();
   PrepareOutputDir(args.out_dir);

@@ -1,8 +1,9 @@
-# Two 4.8 m x 3.8 m rooms (inner size) joined by a 0.64 m door, for the test of the YAML key
-# robot.safety_margin_m (tests/unit/exploration/explore_cli_test.cpp). Made for this project
-# (native world format, config/worlds/two_rooms.yaml documents it). With exact localisation
-# the robot, seeing the door once from 3.5 m, maps it narrower than 0.64 m: C_r- passes it with
-# a 0.02 m margin and not with the default 0.05 m (docs/benchmark.md, problem 7).
+# Two 4.8 m x 3.8 m rooms (inner size) joined by a 0.64 m door, for the test of the YAML keys
+# robot.safety_margin_m and robot.narrow_margin_m (tests/unit/exploration/explore_cli_test.cpp).
+# Made for this project (native world format, config/worlds/two_rooms.yaml documents it). With
+# exact localisation the robot, seeing the door once from 3.5 m, maps it narrower than 0.64 m:
+# C_r- passes it with a 0.02 m margin, or with the narrow retry, and not with 0.05 m alone
+# (docs/benchmark.md, problem 7).
 name: narrow_door_064
 bounds: [-1.0, -1.0, 11.0, 5.0]
 walls:

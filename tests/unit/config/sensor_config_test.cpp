@@ -102,12 +102,16 @@ TEST(SensorConfigTest, EmptyTextGivesTheDefaults) {
   EXPECT_EQ(c.line_fitter.min_cluster_points, perception::LineFitterOptions{}.min_cluster_points);
   EXPECT_TRUE(c.landmark_classes.empty());
   EXPECT_FALSE(c.robot.safety_margin_m.has_value());
+  EXPECT_FALSE(c.robot.narrow_margin_m.has_value());
 }
 
-TEST(SensorConfigTest, RobotSafetyMarginIsReadWhenGiven) {
-  const SensorConfig c = ParseSensorConfig("robot: {safety_margin_m: 0.02}", "robot.yaml");
+TEST(SensorConfigTest, RobotMarginsAreReadWhenGiven) {
+  const SensorConfig c =
+      ParseSensorConfig("robot: {safety_margin_m: 0.02, narrow_margin_m: -1}", "robot.yaml");
   ASSERT_TRUE(c.robot.safety_margin_m.has_value());
   EXPECT_DOUBLE_EQ(*c.robot.safety_margin_m, 0.02);
+  ASSERT_TRUE(c.robot.narrow_margin_m.has_value());
+  EXPECT_DOUBLE_EQ(*c.robot.narrow_margin_m, -1.0);
   EXPECT_DOUBLE_EQ(*LoadSensorConfig(kConfigDir + "/sensors/default.yaml").robot.safety_margin_m,
                    0.05);
 }
@@ -188,6 +192,8 @@ TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
   ExpectConfigError("local_region: {depth_step_m: -0.1}", "local_region.depth_step_m: must be >= 0, got -0.1");
   ExpectConfigError("robot: {safety_margin_m: -0.01}",
                     "test.yaml: robot.safety_margin_m: must be in [0, 1], got -0.01");
+  ExpectConfigError("robot: {narrow_margin_m: 1.5}",
+                    "robot.narrow_margin_m: must be in [-1, 1], got 1.5");
   ExpectConfigError("robot: {safety_margin_m: 2}",
                     "robot.safety_margin_m: must be in [0, 1], got 2");
 }

@@ -48,23 +48,25 @@ TEST(ExploreCli, TwoRoomsWritesTheContractOutputs) {
   EXPECT_TRUE(std::filesystem::file_size(kOut + "/map.svg") > 1000);
 }
 
-// robot.safety_margin_m reaches the planner: a 0.64 m door, mapped narrower from 3.5 m away,
-// is impassable to C_r- with the default 0.05 m margin and passable with 0.02 m.
-TEST(ExploreCli, TheSafetyMarginKeyDecidesWhetherANarrowDoorIsPassed) {
+// The `robot` keys reach the planner: a 0.64 m door, mapped narrower from 3.5 m away, is
+// impassable to C_r- with the default 0.05 m margin alone, and passable with 0.02 m or with the
+// default narrow retry (0.01 m) once nothing else is left.
+TEST(ExploreCli, TheMarginKeysDecideWhetherANarrowDoorIsPassed) {
   const std::string world = std::string(FLEETMAP_TEST_DATA_DIR) + "/worlds/narrow_door_064.yaml";
-  const auto coverage = [&](const std::string& margin) {
-    const std::string dir = kOut + "_margin_" + margin;
+  const auto coverage = [&](const std::string& name, const std::string& robot_yaml) {
+    const std::string dir = kOut + "_margin_" + name;
     std::filesystem::create_directories(dir);
-    std::ofstream(dir + "/robot.yaml") << "robot:\n  safety_margin_m: " << margin << "\n";
+    std::ofstream(dir + "/robot.yaml") << "robot:\n" << robot_yaml;
     EXPECT_EQ(Explore("--world " + world + " --out " + dir + " --config " + dir +
                       "/robot.yaml --no-odometry-noise --no-matching"),
               0)
-        << margin;
+        << name;
     std::ifstream in(dir + "/metrics.json");
     return nlohmann::json::parse(in)["coverage"].get<double>();
   };
-  EXPECT_LT(coverage("0.05"), 0.7);
-  EXPECT_GT(coverage("0.02"), 0.99);
+  EXPECT_LT(coverage("strict", "  safety_margin_m: 0.05\n  narrow_margin_m: -1\n"), 0.7);
+  EXPECT_GT(coverage("small", "  safety_margin_m: 0.02\n  narrow_margin_m: -1\n"), 0.99);
+  EXPECT_GT(coverage("retry", "  safety_margin_m: 0.05\n"), 0.99);
 }
 
 TEST(ExploreCli, MaxStepsOneGivesExitOne) {
