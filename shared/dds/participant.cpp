@@ -76,10 +76,10 @@ fdds::DomainParticipant* CreateRawParticipant(const ParticipantOptions& options,
                                               fdds::DomainParticipantListener* listener) {
   auto& factory = Factory();
   const auto domain = static_cast<fdds::DomainId_t>(options.domain_id);
-  ThrowIfDiscoveryPortHeld(QosToCreate(options), options.domain_id);
+  fdds::DomainParticipantQos qos = QosToCreate(options);
+  ThrowIfDiscoveryPortHeld(qos, options.domain_id);
   if (options.security.Enabled()) {
     // The profile's QoS plus the security properties (file:// URIs, security.hpp).
-    fdds::DomainParticipantQos qos = QosToCreate(options);
     for (const auto& [name, value] : SecurityProperties(options.security)) {
       qos.properties().properties().emplace_back(name, value);
     }

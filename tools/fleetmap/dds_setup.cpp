@@ -93,14 +93,13 @@ std::vector<std::uint32_t> FreshDomainCandidates() {
   return domains;
 }
 
-std::uint32_t FreshDomain() {
-  const std::vector<std::uint32_t> candidates = FreshDomainCandidates();
+std::size_t PickFreeDomain(const std::vector<std::uint32_t>& candidates) {
   const std::size_t first = std::random_device{}() % candidates.size();
   for (std::size_t i = 0; i < candidates.size(); ++i) {
-    const std::uint32_t domain = candidates[(first + i) % candidates.size()];
-    if (dds::UdpPortBindable(dds::DiscoveryPort(domain), false)) return domain;
+    const std::size_t k = (first + i) % candidates.size();
+    if (dds::UdpPortBindable(dds::DiscoveryPort(candidates[k]), false)) return k;
   }
-  return candidates[first];
+  return first;
 }
 
 dds::SecurityOptions FleetSecurityOptions(const std::string& keystore_flag,

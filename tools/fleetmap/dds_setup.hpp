@@ -6,6 +6,7 @@
 // keeps the repository around its binaries), else in the working directory. The participant
 // profile is the flag, else $FLEETMAP_DDS_PARTICIPANT_PROFILE, else the loopback-only one.
 // Nothing here depends on CLI11, so central_planner and robot_agent can reuse it.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,9 +47,9 @@ dds::ParticipantOptions FleetParticipantOptions(std::uint32_t domain,
 // Throws ConfigError when the host's range leaves none.
 std::vector<std::uint32_t> FreshDomainCandidates();
 
-// A random one of FreshDomainCandidates() that no process of this host uses now (its discovery
-// port is free); a random candidate when all are in use.
-std::uint32_t FreshDomain();
+// The index of a random one of `candidates` that no process of this host uses now (its
+// discovery port is free); of a random candidate when all are in use. `candidates` not empty.
+std::size_t PickFreeDomain(const std::vector<std::uint32_t>& candidates);
 
 // DDS-Security options (docs/security.md): the keystore is `keystore_flag`, else
 // $FLEETMAP_DDS_SECURITY, else none (security off); `identity` is the program's identity in it.

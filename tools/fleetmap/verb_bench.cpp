@@ -92,10 +92,7 @@ std::vector<bench::RunResult> RunAll(const std::vector<bench::RunSpec>& runs, co
   });
   const std::vector<std::uint32_t> domains =
       fleet ? FreshDomainCandidates() : std::vector<std::uint32_t>{};
-  const std::size_t first_domain =
-      fleet ? static_cast<std::size_t>(std::find(domains.begin(), domains.end(), FreshDomain()) -
-                                       domains.begin())
-            : 0;
+  const std::size_t first_domain = fleet ? PickFreeDomain(domains) : 0;
   std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex mutex;

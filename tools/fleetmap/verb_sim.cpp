@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "shared/common/errors.hpp"
 #include "shared/config/sim_scenario.hpp"
@@ -55,7 +56,10 @@ int RunSim(SimArgs args) {
   world::World world = world::LoadWorld(args.world_path);
   if (world.name.empty()) world.name = std::filesystem::path(args.world_path).stem().string();
   args.world_path = std::filesystem::absolute(args.world_path).string();
-  if (!args.domain) args.domain = FreshDomain();
+  if (!args.domain) {
+    const std::vector<std::uint32_t> candidates = FreshDomainCandidates();
+    args.domain = candidates[PickFreeDomain(candidates)];
+  }
   if (*args.domain > kMaxDomainId)
     throw ConfigError("--domain " + std::to_string(*args.domain) + ": must be <= " +
                       std::to_string(kMaxDomainId));
