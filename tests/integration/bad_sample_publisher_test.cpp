@@ -14,12 +14,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "central_planner/core/sample_validator.hpp"
 #include "shared/dds/endpoints.hpp"
+#include "tests/test_domains.hpp"
 #include "tests/unit/planner/input_samples.hpp"
 
 namespace fleetmap {
@@ -36,9 +36,7 @@ dds::ParticipantOptions LoopbackOptions(std::uint32_t domain) {
   return options;
 }
 
-std::uint32_t RandomDomain() {
-  return 1 + std::random_device{}() % 29;  // 1..29 (the ranges: system_test_files.hpp)
-}
+std::uint32_t RandomDomain() { return test::RandomTestDomain("bad_sample_publisher_test"); }
 
 struct Received {
   messages::VisibilityRegion region;

@@ -9,7 +9,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -95,16 +94,6 @@ class ChildProcess {
   pid_t pid_ = -1;
   int out_fd_ = -1;
 };
-
-// A random DDS domain id in [first, first + count), inside the interop tests' 200..232, away
-// from the fleet default (42) and from the unit tests' 100 + pid % 100 (STYLE.md: DDS tests on a
-// random domain id). Each interop test has a range of its own, because ctest runs them side by
-// side: echo_cli_test 200..215, cyclone_interop_test 216..223, tshark_topics_check 224..232
-// (two tests on one domain once read each other's samples).
-inline int RandomDomain(int first, int count) {
-  std::random_device device;
-  return first + static_cast<int>(device() % static_cast<unsigned>(count));
-}
 
 // The lines of `text`, without empty ones.
 inline std::vector<std::string> Lines(const std::string& text) {

@@ -15,6 +15,7 @@
 
 #include "tests/interop/child_process.hpp"
 #include "tests/interop/interop_samples.hpp"
+#include "tests/test_domains.hpp"
 
 namespace fleetmap::interop {
 namespace {
@@ -75,7 +76,7 @@ void ExpectMap(const json& got, const messages::MapUpdate& want) {
 class CycloneInteropTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CycloneInteropTest, CycloneDecodesWhatFastDdsPublished) {
-  const int domain = RandomDomain(216, 8);  // 216..223 (child_process.hpp)
+  const int domain = static_cast<int>(test::RandomTestDomain("cyclone_interop_test"));
   ChildProcess publisher(
       {FLEETMAP_TEST_PUBLISHER, "--domain", std::to_string(domain), "--regions",
        std::to_string(kRegions), "--robot-id", std::to_string(kRobot), "--map-version",

@@ -11,6 +11,7 @@
 
 #include "shared/message_json/message_json.hpp"
 #include "tests/interop/child_process.hpp"
+#include "tests/test_domains.hpp"
 #include "tests/interop/interop_samples.hpp"
 
 namespace fleetmap::interop {
@@ -18,7 +19,7 @@ namespace {
 
 using message_json::Json;
 
-int EchoDomain() { return RandomDomain(200, 16); }  // 200..215 (child_process.hpp)
+int EchoDomain() { return static_cast<int>(test::RandomTestDomain("echo_cli_test")); }
 
 std::vector<std::string> PublisherArgs(int domain, const std::string& wait_for, int readers) {
   return {FLEETMAP_TEST_PUBLISHER,

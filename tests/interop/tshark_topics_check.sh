@@ -14,9 +14,9 @@ profile=fleetmap_loopback_udp_only
 # One capture of one publisher/echo exchange on a fresh domain; returns 0, or 2 when tshark ended
 # before it was stopped (seen once on CI: 0 packets, no log kept), so the caller can try once more.
 capture_exchange() {
-  domain=$((224 + RANDOM % 9))   # 224..232: the interop tests have disjoint ranges (child_process.hpp)
+  domain=$((227 + RANDOM % 5))   # 227..231, this script's range in tests/test_domains.hpp
   local base=$((7400 + 250 * domain))   # Fast DDS / RTPS port mapping: every port of this domain
-  local top=$((base + 249 > 65535 ? 65535 : base + 249))   # domain 232 ends past the last port
+  local top=$((base + 249))
   tshark -i lo -f "udp portrange $base-$top" -w "$pcap" -a duration:30 >"$log" 2>&1 &
   local tshark_pid=$!
   for _ in $(seq 1 100); do

@@ -96,13 +96,13 @@ TEST(PlannerRestart, KilledTwiceAtRandomMomentsTheRunResumesFromItsJournalAndEnd
             << " goal(s) after its first snapshot\n";
 
   const fs::path plain = system_test::OutDir("restart", "uninterrupted");
-  const std::uint32_t plain_domain = system_test::RandomDomain(50, 15);  // 50..64
+  const std::uint32_t plain_domain = system_test::RandomTestDomain("planner_restart_test");
   cli::ChildProcess reference("fleetmap sim", SimArgv(plain, plain_domain),
                               (plain / "sim.log").string());
   const json a = system_test::MetricsAfterExit0(reference, plain);
 
   const fs::path out = system_test::OutDir("restart", "killed_twice");
-  const std::uint32_t domain = system_test::RandomDomain(65, 15);  // 65..79
+  const std::uint32_t domain = system_test::RandomTestDomain("planner_restart_test_killed");
   std::vector<std::string> argv = SimArgv(out, domain);
   argv.insert(argv.end(), {"--snapshot-every", "25"});  // compaction during the run
   cli::ChildProcess sim("fleetmap sim", argv, (out / "sim.log").string());
@@ -140,7 +140,7 @@ TEST(PlannerRestart, AFileThatIsNotAJournalIsRefusedWithStatusTwoAndLeftAlone) {
   const fs::path out = system_test::OutDir("restart", "foreign_journal");
   const fs::path foreign = out / "notes.txt";
   { std::ofstream(foreign) << "not a journal\n"; }
-  const std::uint32_t domain = system_test::RandomDomain(50, 30);
+  const std::uint32_t domain = system_test::RandomTestDomain("planner_restart_test");
   cli::ChildProcess planner("central_planner",
                             {CENTRAL_PLANNER, "--journal", foreign.string(), "--domain",
                              std::to_string(domain), "--start-timeout", "5"},

@@ -32,7 +32,7 @@ const std::string kSource = FLEETMAP_SOURCE_DIR;
 const std::string kLog = kSource + "/tests/data/laser/aces-corrected.log.gz";
 
 fs::path OutDir(const std::string& name) { return system_test::OutDir("replay", name); }
-std::uint32_t RandomDomain() { return system_test::RandomDomain(30, 20); }  // 30..49
+std::uint32_t RandomDomain() { return system_test::RandomTestDomain("replay_cli_test"); }
 using system_test::ReadJson;
 using system_test::ReadText;
 

@@ -44,7 +44,7 @@ const std::string kProfiles =
 constexpr std::uint64_t kInjectedSequence = 900000;
 constexpr double kInjectedX = 500.0;
 
-std::uint32_t RandomDomain() { return system_test::RandomDomain(80, 20); }  // 80..99
+std::uint32_t RandomDomain() { return system_test::RandomTestDomain("secure_sim_test"); }
 
 fs::path Keystore() {
   static const fs::path dir = [] {

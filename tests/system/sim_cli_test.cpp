@@ -31,7 +31,7 @@ const std::string kScenario =
     std::string(FLEETMAP_SOURCE_DIR) + "/config/scenarios/kth_three_robots.yaml";
 
 fs::path OutDir(const std::string& name) { return system_test::OutDir("sim", name); }
-std::uint32_t RandomDomain() { return system_test::RandomDomain(150, 50); }  // 150..199
+std::uint32_t RandomDomain() { return system_test::RandomTestDomain("sim_cli_test"); }
 using system_test::ReadJson;
 using system_test::ReadText;
 using system_test::MetricsAfterExit0;

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <string>
 
+#include "tests/test_domains.hpp"
 #include "tools/fleetmap/child_process.hpp"
 
 namespace fleetmap::system_test {
@@ -26,15 +26,8 @@ inline std::filesystem::path OutDir(const std::string& group, const std::string&
   return dir;
 }
 
-// A domain in first .. first + count - 1. Each test binary has a range of its own, since ctest
-// runs two at a time: bad_sample_publisher_test 1..29, replay_cli_test 30..49,
-// planner_restart_test 50..79, secure_sim_test 80..99, dds loopback_test 100..149,
-// sim_cli_test 150..199, the interop tests 200..232 (netns_fleet_test uses 42 inside its own
-// network namespaces).
-inline std::uint32_t RandomDomain(std::uint32_t first, std::uint32_t count) {
-  std::random_device device;
-  return first + device() % count;
-}
+// A random domain of the test program's own range (tests/test_domains.hpp).
+using test::RandomTestDomain;
 
 inline std::string ReadText(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -10,7 +10,12 @@
 
 #include <algorithm>
 #include <memory>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "tests/test_domains.hpp"
 
 namespace fleetmap::dds {
 namespace {
@@ -116,6 +121,24 @@ TEST(DomainPortsTest, DiscoveryPortProblemNamesThePortAndWaitsForATransientHolde
   EXPECT_NE(problem->find("domain 3"), std::string::npos) << *problem;
   held.reset();
   EXPECT_FALSE(DiscoveryPortProblem(3, mapping, 100).has_value());
+}
+
+// The test programs' own domains (tests/test_domains.hpp): no two programs share one, and each
+// keeps the ports of 16 participants outside this host's ephemeral range.
+TEST(TestDomainsTest, EveryRangeIsDisjointAndOutsideTheEphemeralRange) {
+  const std::vector<std::uint32_t> outside =
+      DomainsOutsideEphemeralRange(232, 16, EphemeralPortRange(), {42});
+  std::set<std::uint32_t> taken;
+  for (const test::TestDomainRange& range : test::kTestDomainRanges) {
+    EXPECT_GT(range.count, 0U) << range.program;
+    for (std::uint32_t domain = range.first; domain < range.first + range.count; ++domain) {
+      EXPECT_TRUE(std::binary_search(outside.begin(), outside.end(), domain))
+          << range.program << ": domain " << domain << " has ports in the ephemeral range";
+      EXPECT_TRUE(taken.insert(domain).second) << range.program << ": domain " << domain
+                                               << " belongs to another program too";
+    }
+  }
+  EXPECT_THROW(test::TestDomains("no_such_test"), std::out_of_range);
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include "shared/dds/endpoints.hpp"
 #include "shared/dds/participant.hpp"
 #include "shared/dds/topics.hpp"
+#include "tests/test_domains.hpp"
 #include "tests/unit/dds/sample_messages.hpp"
 
 namespace fleetmap::dds {
@@ -37,7 +38,8 @@ constexpr auto kWait = 5s;
 
 ParticipantOptions LoopbackOptions() {
   ParticipantOptions options;
-  options.domain_id = 100 + static_cast<std::uint32_t>(getpid() % 50);  // 100..149
+  const test::TestDomainRange& range = test::TestDomains("dds_loopback_test");
+  options.domain_id = range.first + static_cast<std::uint32_t>(getpid()) % range.count;
   options.profiles_file =
       std::string(FLEETMAP_SOURCE_DIR) + "/" + std::string(kProfilesFileRelative);
   return options;
