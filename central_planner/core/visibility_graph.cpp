@@ -115,10 +115,13 @@ NodePairs VisibilityGraphPlanner::EdgePairs() const {
   return pairs;
 }
 
-std::vector<VisibilityGraphPlanner::Link> VisibilityGraphPlanner::VisibleNodes(const Vec2& q) const {
+std::vector<VisibilityGraphPlanner::Link> VisibilityGraphPlanner::VisibleNodes(
+    const Vec2& q, bool tangent_only) const {
   std::vector<Link> links;
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    if (!Tangent(nodes_[i], q) || !index_.SegmentInsideKnownEnds({q, nodes_[i].p})) continue;
+    if ((tangent_only && !Tangent(nodes_[i], q)) ||
+        !index_.SegmentInsideKnownEnds({q, nodes_[i].p}))
+      continue;
     links.emplace_back(i, (nodes_[i].p - q).norm());
   }
   return links;
@@ -168,11 +171,23 @@ PathResult VisibilityGraphPlanner::ShortestPath(const Vec2& from, const Vec2& to
     result.length_m = (to - from).norm();
     return result;
   }
-  const std::vector<Link> goal_links = VisibleNodes(to);
+  result = SearchPath(from, to, true);
+  // The nodes of a large region come from a simplified copy, which may leave a pocket's
+  // corners without a node and its few nodes without a bitangent edge out (seen on KTH
+  // 0510035520: a goal reached by a straight hop from one side, not from the other). Links to
+  // every node the ends see, tangent or not, still give an admissible path.
+  if (!result.ok()) result = SearchPath(from, to, false);
+  return result;
+}
+
+PathResult VisibilityGraphPlanner::SearchPath(const Vec2& from, const Vec2& to,
+                                              bool tangent_links) const {
+  PathResult result;
+  const std::vector<Link> goal_links = VisibleNodes(to, tangent_links);
   if (goal_links.empty()) return result;
   std::vector<double> dist;
   std::vector<std::size_t> parent;
-  Search(VisibleNodes(from), &to, goal_links, dist, parent);
+  Search(VisibleNodes(from, tangent_links), &to, goal_links, dist, parent);
   std::size_t last = kNone;
   double best = kInf;
   for (const auto& [i, len] : goal_links) {
@@ -220,7 +235,7 @@ class VisibilityGraphPlanner::Lengths final : public PathLengthQuery {
       : graph_(graph), from_(from), start_inside_(graph.index_.Contains(from)) {
     if (!start_inside_) return;
     std::vector<std::size_t> parent;
-    graph.Search(graph.VisibleNodes(from), nullptr, {}, dist_, parent);
+    graph.Search(graph.VisibleNodes(from, true), nullptr, {}, dist_, parent);
     scratch_.bucket_min_dist.assign(graph.buckets_.size(), kInf);
     for (std::size_t b = 0; b < graph.buckets_.size(); ++b) {
       const Bucket& bucket = graph.buckets_[b];

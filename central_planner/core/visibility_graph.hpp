@@ -70,7 +70,12 @@ class VisibilityGraphPlanner final : public PathPlanner {
   // The bitangent, mutually visible node pairs, tested one by one.
   NodePairs VisiblePairs() const;
   void BuildEdges(const NodePairs& pairs);
-  std::vector<Link> VisibleNodes(const geometry::Vec2& q) const;
+  // The nodes q sees (only those it is tangent to, when tangent_only).
+  std::vector<Link> VisibleNodes(const geometry::Vec2& q, bool tangent_only) const;
+  // A* from `from` to `to` over the graph, the ends linked to the nodes they see (tangent
+  // links only, or every visible node); kNoPath when the search does not reach the goal.
+  PathResult SearchPath(const geometry::Vec2& from, const geometry::Vec2& to,
+                        bool tangent_links) const;
   void BuildBuckets();
   // The length of the shortest path from `from` to `goal` given the search distances `dist`
   // from `from` (infinity when unreachable).

@@ -8,7 +8,8 @@
 namespace fleetmap::exploration {
 
 struct ExplorationRun::Decision : DecisionContext {
-  geometry::Vec2 anchor{0.0, 0.0};
+  geometry::Vec2 origin{0.0, 0.0};  // the robot's estimate when the decision was made
+  geometry::Vec2 anchor{0.0, 0.0};  // a point of C_r- a straight hop from `origin` (FindAnchor)
   bool has_anchor = false;
 };
 

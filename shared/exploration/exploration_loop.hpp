@@ -99,6 +99,11 @@ class ExplorationRun {
   planner::SelectResult Select(Decision& decision);
   planner::GlimpseResult Glimpse(const Decision& decision, const geometry::Pose2& target);
   void MoveTo(const Decision& decision, const planner::SelectResult& selected);
+  // The path from `start` (the last glimpse) to the selected goal, else back to the selected
+  // path's start and along it; empty when the planner finds neither.
+  std::vector<geometry::Vec2> ReplanAfterGlimpses(const Decision& decision,
+                                                  const geometry::Vec2& start,
+                                                  const planner::SelectResult& selected) const;
   void CheckPlannedPath(const Decision& decision, const std::vector<geometry::Vec2>& path);
   void Drive(const std::vector<geometry::Vec2>& path, double goal_heading);
   void DriveTo(const geometry::Vec2& target);

@@ -23,9 +23,13 @@ double Seconds(Clock::time_point since) {
 
 // Where a path from the robot at `here` is planned from (`decision`: ExplorationRun::Decision,
 // private to the loop): `here` inside the decision's safe region C_r-, else the decision's
-// anchor (a point of C_r- a straight hop away), else `here`.
+// anchor while the robot still stands where the decision was made (the straight hop to the
+// anchor was checked from there only), else `here` (the planner then finds no path).
 geometry::Vec2 PlanningStart(const auto& decision, const geometry::Vec2& here) {
-  if (geometry::Contains(decision.safe_region, here) || !decision.has_anchor) return here;
+  constexpr double kAtOriginM = 1e-6;
+  if (geometry::Contains(decision.safe_region, here) || !decision.has_anchor ||
+      (here - decision.origin).norm() > kAtOriginM)
+    return here;
   return decision.anchor;
 }
 
@@ -49,6 +53,7 @@ planner::SelectResult ExplorationRun::Select(Decision& decision) {
     out.status = planner::SelectStatus::kNoValidCandidate;
     out.reason = "the safe region C_r- of the map is empty";
   } else {
+    decision.origin = belief_->estimate().Translation();
     decision.has_anchor =
         FindAnchor(decision.safe_region, m.Explored(), belief_->estimate().Translation(),
                    options_.robot_radius_m + options_.margin_m + 0.2, decision.anchor);
@@ -100,16 +105,31 @@ planner::GlimpseResult ExplorationRun::Glimpse(const Decision& decision,
 void ExplorationRun::MoveTo(const Decision& decision, const planner::SelectResult& selected) {
   std::vector<geometry::Vec2> path = selected.path;
   const geometry::Vec2 here = belief_->estimate().Translation();
-  // After glimpses the robot stands at the last one: re-plan from there.
-  if (glimpses_in_decision_ > 0 || path.empty()) {
-    const planner::PathResult again =
-        decision.planner->ShortestPath(PlanningStart(decision, here), selected.pose.Translation());
-    if (again.ok()) path = again.waypoints;
+  const geometry::Vec2 start = PlanningStart(decision, here);
+  // After glimpses the robot stands at the last one: re-plan from there, else go back to where
+  // the selected path starts and follow it. Never a straight hop from here to that start: it
+  // once ran 35 m through walls (KTH 0510035520, docs/benchmark.md, problem 8).
+  if (glimpses_in_decision_ > 0) {
+    path = ReplanAfterGlimpses(decision, start, selected);
+    if (path.empty()) return;  // the robot stays at its last glimpse and senses there
   }
-  if (path.empty())
-    path = {decision.has_anchor ? decision.anchor : here, selected.pose.Translation()};
+  if (path.empty()) path = {start, selected.pose.Translation()};
   CheckPlannedPath(decision, path);
   Drive(From(here, path), selected.pose.theta);
+}
+
+std::vector<geometry::Vec2> ExplorationRun::ReplanAfterGlimpses(
+    const Decision& decision, const geometry::Vec2& start,
+    const planner::SelectResult& selected) const {
+  const planner::PathResult direct =
+      decision.planner->ShortestPath(start, selected.pose.Translation());
+  if (direct.ok()) return direct.waypoints;
+  if (selected.path.empty()) return {};
+  const planner::PathResult back = decision.planner->ShortestPath(start, selected.path.front());
+  if (!back.ok()) return {};
+  std::vector<geometry::Vec2> path = back.waypoints;
+  path.insert(path.end(), selected.path.begin() + 1, selected.path.end());
+  return path;
 }
 
 void ExplorationRun::CheckPlannedPath(const Decision& decision,

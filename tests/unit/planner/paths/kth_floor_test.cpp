@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <utility>
 #include <random>
 #include <string>
 
@@ -113,6 +115,47 @@ TEST_F(KthFloorTest, PathLengthsEqualsShortestPathOnSeededGoals) {
     }
   }
   EXPECT_GT(found, 250);  // 300 goals inside, one connected region
+}
+
+// The safe region of a real exploration (tests/data/planner/README.md): the goal lies in a
+// pocket whose nodes, taken from the simplified copy of this 8000-vertex region, have no
+// bitangent edge out. The tangent-only search found no path either way; a path must exist
+// (the run had reached both points) and be admissible.
+TEST(KthExplorationRegion, APocketWithoutBitangentEdgesOutIsStillReached) {
+  std::ifstream in(std::string(FLEETMAP_SOURCE_DIR) +
+                   "/tests/data/planner/safe_region_0510035520_step386.txt");
+  ASSERT_TRUE(in.good());
+  std::string word;
+  Vec2 start, goal;
+  in >> word >> start.x() >> start.y() >> word >> goal.x() >> goal.y();
+  geometry::MultiPolygon region;
+  std::size_t rings = 0;
+  while (in >> word) {
+    if (word == "polygon") {
+      region.emplace_back();
+      rings = 0;
+      continue;
+    }
+    ASSERT_EQ(word, "ring");
+    ASSERT_FALSE(region.empty());
+    std::size_t n = 0;
+    in >> n;
+    geometry::Ring ring(n);
+    for (Vec2& v : ring) in >> v.x() >> v.y();
+    ASSERT_TRUE(in.good());
+    if (rings++ == 0) region.back().outer = std::move(ring);
+    else region.back().holes.push_back(std::move(ring));
+  }
+  ASSERT_EQ(region.size(), 7u);
+  const VisibilityGraphPlanner graph(region);
+  for (const auto& [from, to] : {std::pair{start, goal}, std::pair{goal, start}}) {
+    const PathResult r = graph.ShortestPath(from, to);
+    ASSERT_TRUE(r.ok()) << ToString(r.status);
+    EXPECT_TRUE(IsAdmissible(region, r.waypoints));
+    EXPECT_EQ(r.waypoints.front(), from);
+    EXPECT_EQ(r.waypoints.back(), to);
+    EXPECT_GT(r.length_m, (to - from).norm());
+  }
 }
 
 }  // namespace
