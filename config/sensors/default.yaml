@@ -51,3 +51,4 @@ local_region:
   arc_step_deg: 5
   corner_min_angle_deg: 30
   depth_step_m: 0.05         # a FREE edge across a larger range step turns at the nearer range
+  min_obstacle_width_m: 0.1  # free space trusted to 0.1 m / beam spacing (5.7 m at 1 degree)

@@ -19,4 +19,5 @@ landmarks:
   threshold: 0.8
 local_region:
   range_limit_m: 0
+  min_obstacle_width_m: 0    # the idealised sensor: free space trusted to the 30 m range
   arc_step_deg: 5

@@ -70,6 +70,8 @@ void ReadLocalRegion(Fields& f, perception::LocalRegionOptions& o) {
   o.arc_step_rad = f.Angle("arc_step", o.arc_step_rad, Range::OpenClosed(0, std::numbers::pi));
   o.corner_min_angle_rad = f.Angle("corner_min_angle", o.corner_min_angle_rad, Range::Closed(0, std::numbers::pi));
   o.depth_step_m = f.Number("depth_step_m", o.depth_step_m, Range::AtLeast(0.0));
+  o.min_obstacle_width_m =
+      f.Number("min_obstacle_width_m", o.min_obstacle_width_m, Range::AtLeast(0.0));
 }
 
 void ReadLandmarks(Fields& f, SensorConfig& c) {

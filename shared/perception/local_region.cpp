@@ -43,9 +43,9 @@ constexpr std::size_t kMaxCornerGapBeams = 2;
 class RegionPass {
  public:
   RegionPass(const LaserScan& scan, const LineFitResult& fit, const LocalRegionOptions& o,
-             double range_limit)
-      : scan_(scan), fit_(fit), o_(o), limit_(range_limit), n_(scan.size()),
-        full_(IsFullCircle(scan)) {}
+             double range_limit, double trusted_range)
+      : scan_(scan), fit_(fit), o_(o), limit_(range_limit), free_(trusted_range),
+        n_(scan.size()), full_(IsFullCircle(scan)) {}
   LocalRegion Run();
 
  private:
@@ -69,7 +69,8 @@ class RegionPass {
   const LaserScan& scan_;
   const LineFitResult& fit_;
   const LocalRegionOptions& o_;
-  double limit_;
+  double limit_;  // fitted lines are cut here
+  double free_;   // free space without a line is trusted this far (<= limit_, TrustedRange)
   std::size_t n_;
   bool full_;
   std::size_t start_ = 0;
@@ -142,24 +143,24 @@ std::size_t RegionPass::CountCorners() const {
   return corners;
 }
 
-// How far beam k (not on a fitted line) shows free space: to its return, to the range limit
+// How far beam k (not on a fitted line) shows free space: to its return, to the trusted range
 // when nothing came back, or only a centimetre when the reading is invalid (too short).
 double RegionPass::FreeRange(std::size_t k) const {
   const std::size_t i = Idx(k);
   const double r = scan_.ranges[i];
-  if (std::isnan(r) || r >= scan_.range_max || r > kMaxUsableRangeM) return limit_;
+  if (std::isnan(r) || r >= scan_.range_max || r > kMaxUsableRangeM) return free_;
   const double min_valid = std::isfinite(scan_.range_min) ? scan_.range_min : 0.0;
   if (r < std::max({min_valid, kMinUsableRangeM, 0.0}))
-    return std::min(limit_, std::max(min_valid, kMinBlockedRange));
-  return std::min(r, limit_);
+    return std::min(free_, std::max(min_valid, kMinBlockedRange));
+  return std::min(r, free_);
 }
 
-// Range-limit arc from the last vertex (already at bearing `from`) to bearing `to`.
+// Arc at the trusted range from the last vertex (already at bearing `from`) to bearing `to`.
 void RegionPass::Arc(double from, double to) {
   if (!(to > from)) return;
   const auto steps = std::size_t(std::ceil((to - from) / o_.arc_step_rad));
   for (std::size_t s = 1; s <= steps; ++s)
-    Push(limit_ * Dir(from + (to - from) * double(s) / double(steps)), EdgeKind::kFree);
+    Push(free_ * Dir(from + (to - from) * double(s) / double(steps)), EdgeKind::kFree);
 }
 
 // A FULL line, cut where it leaves the range-limit disc (the rest becomes FREE arc).
@@ -177,13 +178,13 @@ void RegionPass::EmitLine(const Placed& line, EdgeKind join) {
     s1 = std::min(1.0, (-b + std::sqrt(disc)) / a);
   }
   if (!(s1 > s0)) {
-    Push(limit_ * Dir(bearing(line.p)), EdgeKind::kFree);
+    Push(free_ * Dir(bearing(line.p)), EdgeKind::kFree);
     Arc(bearing(line.p), bearing(line.q));
     return;
   }
   const Vec2 entry = line.p + s0 * d, exit = line.p + s1 * d;
   if (s0 > 0.0) {
-    Push(limit_ * Dir(bearing(line.p)), EdgeKind::kFree);
+    Push(free_ * Dir(bearing(line.p)), EdgeKind::kFree);
     Arc(bearing(line.p), bearing(entry));
     out_.back().p = entry;
   } else {
@@ -198,9 +199,9 @@ void RegionPass::EmitLine(const Placed& line, EdgeKind join) {
 std::size_t RegionPass::EmitUncovered(std::size_t k, std::size_t end) {
   const double r = FreeRange(k);
   Push(r * Dir(Beta(k)), EdgeKind::kFree);
-  if (r < limit_) return k + 1;
+  if (r < free_) return k + 1;
   std::size_t last = k;
-  while (last + 1 < end && FreeRange(last + 1) >= limit_) ++last;
+  while (last + 1 < end && FreeRange(last + 1) >= free_) ++last;
   Arc(Beta(k), Beta(last));
   return last + 1;
 }
@@ -247,7 +248,7 @@ geometry::LabelledRing Clean(std::vector<Vertex> v) {
 // the range limit; FULL when a closed room's last line meets its first).
 void RegionPass::CloseSeam(std::size_t first) {
   const Vec2 p0 = out_[first].p, pn = out_.back().p;
-  const double on_circle = limit_ * (1.0 - 1e-9);
+  const double on_circle = free_ * (1.0 - 1e-9);
   if (p0.norm() >= on_circle && pn.norm() >= on_circle) {
     const double b_last = Beta(n_ - 1);
     const double b_first = Beta(0) + 2.0 * std::numbers::pi;
@@ -337,9 +338,17 @@ LocalRegionBuilder::LocalRegionBuilder(LocalRegionOptions options) : options_(op
     throw std::invalid_argument("LocalRegionBuilder: arc_step_rad must be in [1e-3, pi/2]");
   if (!(o.corner_min_angle_rad >= 0.0) || !std::isfinite(o.corner_min_angle_rad) ||
       !(o.min_region_radius_m >= 0.0) || !std::isfinite(o.min_region_radius_m) ||
-      !(o.depth_step_m >= 0.0) || !std::isfinite(o.depth_step_m))
-    throw std::invalid_argument("LocalRegionBuilder: angles, radii and depth_step_m must be "
-                                "finite, >= 0");
+      !(o.depth_step_m >= 0.0) || !std::isfinite(o.depth_step_m) ||
+      !(o.min_obstacle_width_m >= 0.0) || !std::isfinite(o.min_obstacle_width_m))
+    throw std::invalid_argument("LocalRegionBuilder: angles, radii, depth_step_m and "
+                                "min_obstacle_width_m must be finite, >= 0");
+}
+
+double TrustedRange(const LaserScan& scan, const LocalRegionOptions& options) {
+  double limit = options.range_limit_m > 0.0 ? options.range_limit_m : scan.range_max;
+  if (options.min_obstacle_width_m > 0.0 && scan.angle_increment > 0.0)
+    limit = std::min(limit, options.min_obstacle_width_m / scan.angle_increment);
+  return limit;
 }
 
 LocalRegion LocalRegionBuilder::Build(const LaserScan& scan, const LineFitResult& fit) const {
@@ -348,7 +357,7 @@ LocalRegion LocalRegionBuilder::Build(const LaserScan& scan, const LineFitResult
   if (!(limit > 0.0) || !std::isfinite(limit))
     throw std::invalid_argument("LocalRegionBuilder: range limit (or scan range_max) must be "
                                 "positive and finite");
-  return RegionPass(scan, fit, options_, limit).Run();
+  return RegionPass(scan, fit, options_, limit, TrustedRange(scan, options_)).Run();
 }
 
 }  // namespace fleetmap::perception

@@ -5,9 +5,10 @@
 // The result is a simple counter-clockwise polygon in the robot frame, one label per edge.
 // Boundary, in bearing order: for a limited field of view the robot origin, then per beam
 // either the fitted line covering it (FULL; cut at the range limit, beyond which it becomes
-// FREE arc), or the beam's own free range (FREE): its return when it was dropped by the fitter
-// (small objects keep the region conservative), the range limit when nothing came back
-// (polygonised arcs), a centimetre for an invalid too-short reading. Neighbouring lines of one
+// FREE arc), or the beam's own free range (FREE), at most the trusted range (TrustedRange): its
+// return when it was dropped by the fitter (small objects keep the region conservative), the
+// trusted range when nothing came back (polygonised arcs), a centimetre for an invalid
+// too-short reading. Neighbouring lines of one
 // cluster meet at their intersection (a FULL corner) when it lies between their rays; every
 // other join is FREE, and turns at the nearer range across a depth step (depth_step_m). Line
 // end points are placed on their beam rays, so the polygon is star-shaped from the origin and
@@ -36,6 +37,14 @@ struct LocalRegionOptions {
   // beyond the nearer return, and a wall seen end-on lies in it (docs/benchmark.md, problem 2).
   // 0: the straight chord.
   double depth_step_m = 0.05;
+  // The thinnest obstacle the region must not claim free (metres). Beams angle_increment
+  // apart leave a gap of range x angle_increment between them, and an obstacle thinner than
+  // that (a 0.1 m wall seen end-on beyond 5.7 m with 1 degree beams) can lie unseen between
+  // two beams: free space that no fitted line bounds (range-limit arcs, dropped returns) is
+  // trusted only to min_obstacle_width_m / angle_increment (and the range limit); fitted lines
+  // keep their range. The union map only grows, so free space claimed over a wall would stay
+  // free (docs/benchmark.md, problem 9). 0: off.
+  double min_obstacle_width_m = 0.1;
 };
 
 enum class RegionStatus : std::uint8_t {
@@ -55,6 +64,10 @@ struct LocalRegion {
   // FULL edge ends next to a FREE edge: the label changes around the ring (paper N_e).
   std::size_t end_points = 0;
 };
+
+// The range up to which a region of `scan` claims free space no fitted line bounds: the range
+// limit (the scan's range_max when 0), and at most min_obstacle_width_m / angle_increment.
+double TrustedRange(const LaserScan& scan, const LocalRegionOptions& options);
 
 // Builds the local region of a scan from its line fit (paper 3.2). Throws std::invalid_argument
 // on bad options, bad scan geometry (CheckScanGeometry), a non-finite range limit, or a fit that

@@ -132,7 +132,8 @@ landmarks:
     - {name: b, known_size_m: 0.7, mean: [1, 0], covariance: [[1, 0.5], [0.5, 2]]}
 line_fitter: {cluster_gap_m: 0.3, cluster_gap_ratio: 4, min_cluster_points: 5,
               split_distance_m: 0.07, min_line_points: 4}
-local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4, depth_step_m: 0.2}
+local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4, depth_step_m: 0.2,
+               min_obstacle_width_m: 0.15}
 )";
   const SensorConfig c = ParseSensorConfig(yaml, "all.yaml");
   EXPECT_EQ(c.laser.num_beams, 91u);
@@ -172,6 +173,7 @@ local_region: {range_limit_m: 5, arc_step_deg: 10, corner_min_angle_rad: 0.4, de
   EXPECT_NEAR(c.local_region.arc_step_rad, kPi / 18, 1e-12);
   EXPECT_EQ(c.local_region.corner_min_angle_rad, 0.4);
   EXPECT_EQ(c.local_region.depth_step_m, 0.2);
+  EXPECT_EQ(c.local_region.min_obstacle_width_m, 0.15);
 }
 
 TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
@@ -190,6 +192,8 @@ TEST(SensorConfigTest, RangeErrorsNameFileKeyAndValue) {
   ExpectConfigError("line_fitter: {min_line_points: 1}", "line_fitter.min_line_points: must be >= 2, got 1");
   ExpectConfigError("local_region: {arc_step_deg: 0}", "local_region.arc_step_deg: must be in (0, 180], got 0");
   ExpectConfigError("local_region: {depth_step_m: -0.1}", "local_region.depth_step_m: must be >= 0, got -0.1");
+  ExpectConfigError("local_region: {min_obstacle_width_m: -1}",
+                    "local_region.min_obstacle_width_m: must be >= 0, got -1");
   ExpectConfigError("robot: {safety_margin_m: -0.01}",
                     "test.yaml: robot.safety_margin_m: must be in [0, 1], got -0.01");
   ExpectConfigError("robot: {narrow_margin_m: 1.5}",

@@ -50,13 +50,16 @@ TEST(ExploreCli, TwoRoomsWritesTheContractOutputs) {
 
 // The `robot` keys reach the planner: a 0.64 m door, mapped narrower from 3.5 m away, is
 // impassable to C_r- with the default 0.05 m margin alone, and passable with 0.02 m or with the
-// default narrow retry (0.01 m) once nothing else is left.
+// default narrow retry (0.01 m) once nothing else is left. Free space is trusted to the full
+// 8 m range here (min_obstacle_width_m 0), as when the door was measured: with the default
+// 5.7 m the robot maps the door from nearer, wider, and passes it with 0.05 m alone.
 TEST(ExploreCli, TheMarginKeysDecideWhetherANarrowDoorIsPassed) {
   const std::string world = std::string(FLEETMAP_TEST_DATA_DIR) + "/worlds/narrow_door_064.yaml";
   const auto coverage = [&](const std::string& name, const std::string& robot_yaml) {
     const std::string dir = kOut + "_margin_" + name;
     std::filesystem::create_directories(dir);
-    std::ofstream(dir + "/robot.yaml") << "robot:\n" << robot_yaml;
+    std::ofstream(dir + "/robot.yaml")
+        << "local_region:\n  min_obstacle_width_m: 0\nrobot:\n" << robot_yaml;
     EXPECT_EQ(Explore("--world " + world + " --out " + dir + " --config " + dir +
                       "/robot.yaml --no-odometry-noise --no-matching"),
               0)

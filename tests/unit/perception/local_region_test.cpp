@@ -149,7 +149,9 @@ TEST(LocalRegionTest, NoReturnsGivesTheFreeSectorOrDisc) {
   LaserScan scan;  // 180 degrees
   scan.angle_increment = Deg(1);
   scan.ranges.assign(181, scan.range_max);
-  const LocalRegion sector = BuildFor(scan);
+  LocalRegionOptions full_range;  // free space trusted to the 8 m range
+  full_range.min_obstacle_width_m = 0.0;
+  const LocalRegion sector = BuildFor(scan, full_range);
   ASSERT_EQ(sector.status, RegionStatus::kNoReturns);
   ASSERT_EQ(geometry::Validate(sector.polygon), PolygonCheck::kOk);
   EXPECT_EQ(geometry::LengthOfKind(sector.polygon, EdgeKind::kFull), 0.0);
@@ -157,11 +159,36 @@ TEST(LocalRegionTest, NoReturnsGivesTheFreeSectorOrDisc) {
   EXPECT_NEAR(geometry::SignedArea(sector.polygon.outer.vertices), half_disc, 0.01 * half_disc);
   scan.angle_min = -std::numbers::pi;
   scan.ranges.assign(360, std::numeric_limits<double>::infinity());
-  const LocalRegion disc = BuildFor(scan);
+  const LocalRegion disc = BuildFor(scan, full_range);
   ASSERT_EQ(disc.status, RegionStatus::kNoReturns);
   ASSERT_EQ(geometry::Validate(disc.polygon), PolygonCheck::kOk);
   for (const auto& v : disc.polygon.outer.vertices) EXPECT_NEAR(v.norm(), 8.0, 1e-9);
   EXPECT_NEAR(geometry::SignedArea(disc.polygon.outer.vertices), 2 * half_disc, 0.02 * half_disc);
+  // By default free space is trusted only to 0.1 m / 1 degree = 5.73 m.
+  const double trusted = 0.1 / Deg(1);
+  EXPECT_NEAR(TrustedRange(scan, {}), trusted, 1e-12);
+  for (const auto& v : BuildFor(scan).polygon.outer.vertices) EXPECT_NEAR(v.norm(), trusted, 1e-9);
+}
+
+// A 0.1 m wall seen end-on at 7.6 m lies between two beams 1 degree apart (13 cm there): no beam
+// returns from it. With free space trusted to the 8 m range the region claims the wall free
+// (the union map would keep it free for good: docs/benchmark.md, problem 9); with the default
+// min_obstacle_width_m it stops at 5.73 m, where a 0.1 m obstacle cannot fit between beams.
+TEST(LocalRegionTest, AThinWallBetweenTwoBeamsIsNotClaimedFree) {
+  ScanSpec spec;
+  spec.angle_min = -std::numbers::pi / 2;
+  spec.angle_increment = Deg(1);
+  spec.beams = 181;  // beam 90 along +x, beam 91 at 1 degree (y = 0.1327 at x = 7.6)
+  const LaserScan scan = CastScan(BoxWalls(7.6, 0.02, 9.0, 0.12), spec);
+  for (std::size_t i = 0; i < scan.size(); ++i) ASSERT_FALSE(scan.IsReturn(i)) << "beam " << i;
+  const geometry::Vec2 in_wall(7.7, 0.07);
+  LocalRegionOptions full_range;
+  full_range.min_obstacle_width_m = 0.0;
+  EXPECT_TRUE(geometry::Contains(BuildFor(scan, full_range).polygon.outer.vertices, in_wall));
+  const LocalRegion region = BuildFor(scan);
+  ASSERT_EQ(geometry::Validate(region.polygon), PolygonCheck::kOk);
+  EXPECT_FALSE(geometry::Contains(region.polygon.outer.vertices, in_wall));
+  EXPECT_TRUE(geometry::Contains(region.polygon.outer.vertices, geometry::Vec2(5.6, 0.07)));
 }
 
 TEST(LocalRegionTest, DegenerateAndShortRangeScans) {
@@ -201,6 +228,9 @@ TEST(LocalRegionTest, BadInputThrows) {
   EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
   bad = {};
   bad.depth_step_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
+  bad = {};
+  bad.min_obstacle_width_m = -0.1;
   EXPECT_THROW(LocalRegionBuilder{bad}, std::invalid_argument);
 }
 
