@@ -101,9 +101,8 @@ class ExplorationRun {
   void MoveTo(const Decision& decision, const planner::SelectResult& selected);
   // The path from `start` (the last glimpse) to the selected goal, else back to the selected
   // path's start and along it; empty when the planner finds neither.
-  std::vector<geometry::Vec2> ReplanAfterGlimpses(const Decision& decision,
-                                                  const geometry::Vec2& start,
-                                                  const planner::SelectResult& selected) const;
+  std::vector<geometry::Vec2> Replan(const Decision& decision, const geometry::Vec2& start,
+                                     const planner::SelectResult& selected) const;
   void CheckPlannedPath(const Decision& decision, const std::vector<geometry::Vec2>& path);
   void Drive(const std::vector<geometry::Vec2>& path, double goal_heading);
   void DriveTo(const geometry::Vec2& target);

@@ -109,16 +109,16 @@ void ExplorationRun::MoveTo(const Decision& decision, const planner::SelectResul
   // After glimpses the robot stands at the last one: re-plan from there, else go back to where
   // the selected path starts and follow it. Never a straight hop from here to that start: it
   // once ran 35 m through walls (KTH 0510035520, docs/benchmark.md, problem 8).
-  if (glimpses_in_decision_ > 0) {
-    path = ReplanAfterGlimpses(decision, start, selected);
-    if (path.empty()) return;  // the robot stays at its last glimpse and senses there
+  if (glimpses_in_decision_ > 0 || path.empty()) {
+    path = Replan(decision, start, selected);
+    if (path.empty() && glimpses_in_decision_ > 0) return;  // it stays and senses there
   }
-  if (path.empty()) path = {start, selected.pose.Translation()};
+  if (path.empty()) path = {start, selected.pose.Translation()};  // counted if not admissible
   CheckPlannedPath(decision, path);
   Drive(From(here, path), selected.pose.theta);
 }
 
-std::vector<geometry::Vec2> ExplorationRun::ReplanAfterGlimpses(
+std::vector<geometry::Vec2> ExplorationRun::Replan(
     const Decision& decision, const geometry::Vec2& start,
     const planner::SelectResult& selected) const {
   const planner::PathResult direct =
