@@ -344,20 +344,33 @@ LocalRegionBuilder::LocalRegionBuilder(LocalRegionOptions options) : options_(op
                                 "min_obstacle_width_m must be finite, >= 0");
 }
 
-double TrustedRange(const LaserScan& scan, const LocalRegionOptions& options) {
-  double limit = options.range_limit_m > 0.0 ? options.range_limit_m : scan.range_max;
+namespace {
+
+// The range limit: range_limit_m, or the scan's range_max when it is 0.
+double RangeLimit(const LaserScan& scan, const LocalRegionOptions& options) {
+  return options.range_limit_m > 0.0 ? options.range_limit_m : scan.range_max;
+}
+
+// At most `limit`, and min_obstacle_width_m / angle_increment when that is set.
+double Trusted(double limit, const LaserScan& scan, const LocalRegionOptions& options) {
   if (options.min_obstacle_width_m > 0.0 && scan.angle_increment > 0.0)
-    limit = std::min(limit, options.min_obstacle_width_m / scan.angle_increment);
+    return std::min(limit, options.min_obstacle_width_m / scan.angle_increment);
   return limit;
+}
+
+}  // namespace
+
+double TrustedRange(const LaserScan& scan, const LocalRegionOptions& options) {
+  return Trusted(RangeLimit(scan, options), scan, options);
 }
 
 LocalRegion LocalRegionBuilder::Build(const LaserScan& scan, const LineFitResult& fit) const {
   CheckScanGeometry(scan);
-  const double limit = options_.range_limit_m > 0.0 ? options_.range_limit_m : scan.range_max;
+  const double limit = RangeLimit(scan, options_);
   if (!(limit > 0.0) || !std::isfinite(limit))
     throw std::invalid_argument("LocalRegionBuilder: range limit (or scan range_max) must be "
                                 "positive and finite");
-  return RegionPass(scan, fit, options_, limit, TrustedRange(scan, options_)).Run();
+  return RegionPass(scan, fit, options_, limit, Trusted(limit, scan, options_)).Run();
 }
 
 }  // namespace fleetmap::perception
