@@ -125,6 +125,28 @@ std::optional<Candidate> TestDraw(const SceneIndex& index,
   return c;
 }
 
+// Up to max_draws_per_edge draws in the band of `edge`, until samples_per_edge are kept;
+// returns how many were.
+std::size_t DrawForEdge(const SceneIndex& index, const map::FreeEdge& edge,
+                        std::size_t edge_index, const ChainFrame& frame,
+                        const SensorModel& sensor, const SamplerOptions& options, Rng& rng,
+                        SampleResult& out) {
+  std::size_t kept = 0;
+  for (std::size_t draw = 0; draw < options.max_draws_per_edge && kept < options.samples_per_edge;
+       ++draw) {
+    ++out.stats.drawn;
+    const BandDraw d = DrawInBand(edge.chain, frame, options, rng);
+    auto candidate = TestDraw(index, edge.chain, d, sensor, options, out.stats);
+    if (!candidate) continue;
+    candidate->edge_index = edge_index;
+    candidate->edge_id = edge.id;
+    out.candidates.push_back(*candidate);
+    ++out.stats.kept;
+    ++kept;
+  }
+  return kept;
+}
+
 }  // namespace
 
 void Validate(const SamplerOptions& options) {
@@ -136,6 +158,7 @@ void Validate(const SamplerOptions& options) {
   if (options.band_max_m < options.band_min_m) {
     throw std::invalid_argument("sampler: band_max_m must be >= band_min_m");
   }
+  RequireNonNegative(kOwner, options.far_band_max_m, "far_band_max_m");
   RequireNonNegative(kOwner, options.wall_clearance_m, "wall_clearance_m");
   RequireNonNegative(kOwner, options.d_l_search_m, "d_l_search_m");
   if (options.d_l_search_m < options.wall_clearance_m) {
@@ -156,19 +179,12 @@ void SampleNearFreeEdge(const SelectionScene& scene, const SceneIndex& index,
   if (edge.chain.size() < 2) return;
   const ChainFrame frame = MakeFrame(edge.chain, index.explored);
   if (!(frame.length > 0.0)) return;
-  std::size_t kept = 0;
-  for (std::size_t draw = 0; draw < options.max_draws_per_edge && kept < options.samples_per_edge;
-       ++draw) {
-    ++out.stats.drawn;
-    const BandDraw d = DrawInBand(edge.chain, frame, options, rng);
-    auto candidate = TestDraw(index, edge.chain, d, sensor, options, out.stats);
-    if (!candidate) continue;
-    candidate->edge_index = edge_index;
-    candidate->edge_id = edge.id;
-    out.candidates.push_back(*candidate);
-    ++out.stats.kept;
-    ++kept;
-  }
+  const std::size_t kept = DrawForEdge(index, edge, edge_index, frame, sensor, options, rng, out);
+  if (kept > 0 || !(options.far_band_max_m > options.band_max_m)) return;
+  SamplerOptions far = options;
+  far.band_min_m = options.band_max_m;
+  far.band_max_m = options.far_band_max_m;
+  DrawForEdge(index, edge, edge_index, frame, sensor, far, rng, out);
 }
 
 SampleResult SampleCandidates(const SelectionScene& scene, const SceneIndex& index,

@@ -19,6 +19,11 @@ struct SamplerOptions {
   std::size_t max_draws_per_edge = 48;  // draws per edge before giving up on reaching n
   double band_min_m = 0.3;              // distance of the band from the free edge, inner bound
   double band_max_m = 2.0;              // outer bound
+  // When the band keeps no position, one more round of draws out to this distance (0: none).
+  // A free edge seen through a gap ends a thin wedge of explored space whose band lies outside
+  // C_r-; farther back along the wedge, through the gap, are the positions that see it
+  // (docs/benchmark.md, problem 9).
+  double far_band_max_m = 5.0;
   // Minimum distance to a full edge. The default is the safe region's own clearance (robot
   // radius 0.25 m + margin 0.05 m): the simulated laser sees from 2 cm on, so closeness to walls
   // is left to the utility's f_min step (paper figure 1) rather than refused outright; a larger

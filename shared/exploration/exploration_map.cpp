@@ -24,7 +24,8 @@ std::optional<std::size_t> ExplorationMap::FindLandmark(
 }
 
 std::size_t ExplorationMap::Add(const messages::VisibilityRegion& region) {
-  if (!region.region.outer.vertices.empty()) union_.Add(region.region, region.robot_id);
+  if (!region.region.outer.vertices.empty())
+    union_.Add(region.region, region.robot_id, region.pose.pose.Translation());
   std::size_t known = 0;
   for (const messages::LandmarkObservation& seen : region.landmarks) {
     if (const auto i = FindLandmark(seen)) {

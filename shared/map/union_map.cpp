@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -82,6 +83,35 @@ void AddCover(const ESegment& u, const InputEdge& e, std::vector<detail::Cover<F
   if (t0 < FT(0)) t0 = FT(0);
   if (FT(1) < t1) t1 = FT(1);
   if (t0 < t1) covers.push_back({t0, t1, e.kind, e.robot});
+}
+
+// The carving strips (UnionMapOptions) behind the FULL edges of `region`'s outer ring seen
+// from `viewpoint` (counter-clockwise, so behind is on the right), counter-clockwise; their
+// edges, FULL, go to `edges`.
+void CarveStrips(const geometry::LabelledPolygon& region, const geometry::Vec2& viewpoint,
+                 std::uint32_t robot, const UnionMapOptions& options,
+                 std::vector<EPolygon>& strips, std::vector<InputEdge>& edges) {
+  const geometry::Ring& ring = region.outer.vertices;
+  const auto near = [&](const geometry::Vec2& p) {
+    return (p - viewpoint).norm() <= options.carve_range_m;
+  };
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (region.outer.kinds[i] != EdgeKind::kFull) continue;
+    const geometry::Vec2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    const double length = (b - a).norm();
+    if (!(length >= options.carve_min_edge_m) || !(length > 0.0) || !near(a) || !near(b))
+      continue;
+    const geometry::Vec2 behind((b.y() - a.y()) / length, (a.x() - b.x()) / length);
+    const std::array<geometry::Vec2, 4> corners{a + behind * options.carve_to_m,
+                                                b + behind * options.carve_to_m,
+                                                b + behind * options.carve_from_m,
+                                                a + behind * options.carve_from_m};
+    EPolygon strip;
+    for (const geometry::Vec2& p : corners) strip.push_back(Point(p.x(), p.y()));
+    for (std::size_t k = 0; k < 4; ++k)
+      edges.push_back({ESegment(strip[k], strip[(k + 1) % 4]), EdgeKind::kFull, robot});
+    strips.push_back(std::move(strip));
+  }
 }
 
 // Every boundary ring of the exact union, each edge split into labelled pieces (exact), then
@@ -190,6 +220,7 @@ struct UnionMap::Impl {
   struct Queued {
     geometry::LabelledPolygon region;
     std::uint32_t robot;
+    std::optional<geometry::Vec2> viewpoint;
   };
 
   UnionMapOptions options;
@@ -218,6 +249,7 @@ struct UnionMap::Impl {
     auto t0 = std::chrono::steady_clock::now();
     std::vector<InputEdge> inputs = boundary;
     std::vector<EPwh> batch;
+    std::vector<EPolygon> strips;
     for (std::size_t i = first; i < last; ++i) {
       const auto& r = queue[i].region;
       const auto robots = [&](std::size_t n) { return std::vector<std::uint32_t>(n, queue[i].robot); };
@@ -227,8 +259,15 @@ struct UnionMap::Impl {
       for (const auto& h : r.holes)
         holes.push_back(ToExact(h.vertices, h.kinds, robots(h.kinds.size()), false, inputs));
       batch.emplace_back(outer, holes.begin(), holes.end());
+      if (options.carve_to_m > options.carve_from_m && queue[i].viewpoint)
+        CarveStrips(r, *queue[i].viewpoint, queue[i].robot, options, strips, inputs);
     }
     set.join(batch.begin(), batch.end());
+    if (!strips.empty()) {
+      ESet cut;
+      cut.join(strips.begin(), strips.end());
+      set.difference(cut);
+    }
     stats.join_ms += MsSince(t0);
     ++stats.batches;
 
@@ -297,7 +336,9 @@ struct UnionMap::Impl {
 UnionMap::UnionMap(UnionMapOptions options) : impl_(std::make_unique<Impl>()) {
   const auto bad = [](double v) { return !std::isfinite(v) || v < 0.0; };
   if (bad(options.min_free_edge_m) || bad(options.simplify_tolerance_m) ||
-      bad(options.min_ring_area_m2) || bad(options.id_match_tolerance_m))
+      bad(options.min_ring_area_m2) || bad(options.id_match_tolerance_m) ||
+      bad(options.carve_from_m) || bad(options.carve_to_m) || bad(options.carve_min_edge_m) ||
+      bad(options.carve_range_m))
     throw std::invalid_argument("UnionMapOptions: lengths and areas must be finite and >= 0");
   if (options.max_batch == 0) throw std::invalid_argument("UnionMapOptions: max_batch must be > 0");
   impl_->options = options;
@@ -307,12 +348,14 @@ UnionMap::~UnionMap() = default;
 UnionMap::UnionMap(UnionMap&&) noexcept = default;
 UnionMap& UnionMap::operator=(UnionMap&&) noexcept = default;
 
-AddStatus UnionMap::Add(const geometry::LabelledPolygon& region, std::uint32_t robot_id) {
+AddStatus UnionMap::Add(const geometry::LabelledPolygon& region, std::uint32_t robot_id,
+                        std::optional<geometry::Vec2> viewpoint) {
   if (region.outer.vertices.empty() && region.holes.empty()) return AddStatus::kEmpty;
   if (geometry::Validate(region) != geometry::PolygonCheck::kOk || !InRange(region) ||
       !HolesNested(region))
     return AddStatus::kInvalidPolygon;
-  impl_->queue.push_back({region, robot_id});
+  if (viewpoint && !viewpoint->allFinite()) return AddStatus::kInvalidPolygon;
+  impl_->queue.push_back({region, robot_id, viewpoint});
   ++impl_->regions;
   return AddStatus::kAdded;
 }

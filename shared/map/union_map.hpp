@@ -10,12 +10,15 @@
 // union boundary edge by the input edges it lies on (CGAL::box_intersection_d and an exact
 // on-segment test: FULL if any containing edge is FULL, else FREE), rounds to doubles,
 // merges nearly collinear vertices, cleans the rings with Clipper so every ring is simple, and
-// rebuilds the exact union from the cleaned rings. The cleaned labelled boundary is the input
-// of the next batch, so the map's size follows the building, not the number of observations.
+// rebuilds the exact union from the cleaned rings. Before the labelling, the strips behind the
+// batch's close FULL edges are cut out (UnionMapOptions::carve_*). The cleaned labelled
+// boundary is the input of the next batch, so the map's size follows the building, not the
+// number of observations.
 // Not thread-safe: queries are const but may integrate queued regions.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "shared/geometry/labelled_polygon.hpp"
@@ -34,6 +37,17 @@ struct UnionMapOptions {
   double min_ring_area_m2 = 1e-4;
   // A free chain keeps the id of the previous query's chain whose two ends lie this close.
   double id_match_tolerance_m = 0.02;
+  // Walls seen take back free space claimed over them (docs/benchmark.md, problem 10): the
+  // strip from carve_from_m to carve_to_m behind every FULL edge at least carve_min_edge_m
+  // long, both of whose ends lie within carve_range_m of the region's viewpoint, is cut out of
+  // the union after the region's batch is joined; the strip's sides are FULL. A thin wall that
+  // fell between two far beams, seen later from close by, then bounds the map. The strip lies
+  // inside a 5 cm wall; the range keeps the error of a heading estimate small across it.
+  // carve_to_m <= carve_from_m: off. Regions added without a viewpoint cut nothing.
+  double carve_from_m = 0.02;
+  double carve_to_m = 0.05;
+  double carve_min_edge_m = 0.1;
+  double carve_range_m = 3.0;
 };
 
 // A maximal FREE part of the union's boundary (consecutive free boundary edges form one
@@ -56,7 +70,7 @@ struct UnionMapStats {
   std::size_t last_exact_vertices = 0;  // vertices of the last exact union, before cleaning
   std::size_t vertices = 0;          // vertices of the cleaned union
   std::size_t unlabelled_pieces = 0;  // boundary pieces no input edge covered (expect 0)
-  double join_ms = 0.0;              // cumulative time in Polygon_set_2::join
+  double join_ms = 0.0;              // cumulative time in Polygon_set_2::join and the carving
   double label_ms = 0.0;             // cumulative time labelling the exact boundary
   double clean_ms = 0.0;             // cumulative time rounding, simplifying, cleaning
   double rebuild_ms = 0.0;           // cumulative time rebuilding the exact set
@@ -83,8 +97,10 @@ class UnionMap {
   UnionMap(UnionMap&&) noexcept;
   UnionMap& operator=(UnionMap&&) noexcept;
 
-  // Integrates one region (world frame; outer counter-clockwise, labels per edge).
-  AddStatus Add(const geometry::LabelledPolygon& region, std::uint32_t robot_id);
+  // Integrates one region (world frame; outer counter-clockwise, labels per edge) sensed from
+  // `viewpoint` (the robot's position, for the carving of UnionMapOptions) when given.
+  AddStatus Add(const geometry::LabelledPolygon& region, std::uint32_t robot_id,
+                std::optional<geometry::Vec2> viewpoint = std::nullopt);
 
   // The explored region: simple polygons with holes, doubles (rounded from the exact union
   // and cleaned so that every ring is simple).

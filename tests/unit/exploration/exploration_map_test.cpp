@@ -46,5 +46,38 @@ TEST(ExplorationMap, RoadmapEdgesJoinMilestonesWithTheirPathLength) {
   EXPECT_THROW(map.AddRoadmapEdge(a, 5, {}), std::invalid_argument);
 }
 
+// A far view claims free space over a thin wall at x = 5; a close view from (3.5, 2) sees the
+// wall's face. The region's pose is the viewpoint of the union's carving (UnionMapOptions).
+messages::VisibilityRegion Region(geometry::LabelledPolygon polygon, geometry::Pose2 pose) {
+  messages::VisibilityRegion r;
+  r.robot_id = 1;
+  r.pose.pose = pose;
+  r.region = std::move(polygon);
+  return r;
+}
+
+geometry::LabelledPolygon Rect(double x0, double x1, geometry::EdgeKind right) {
+  using geometry::EdgeKind;
+  geometry::LabelledPolygon p;
+  p.outer.vertices = {{x0, 0.0}, {x1, 0.0}, {x1, 4.0}, {x0, 4.0}};
+  p.outer.kinds = {EdgeKind::kFree, right, EdgeKind::kFree, EdgeKind::kFree};
+  return p;
+}
+
+TEST(ExplorationMap, AWallSeenFromTheRegionsPoseIsCutOutOfTheFreeSpace) {
+  for (const double x : {3.5, 0.5}) {  // 2.5 m and 5.4 m from the wall's ends
+    ExplorationMap map;
+    map.Add(Region(Rect(0.0, 10.0, geometry::EdgeKind::kFree), {1.0, 2.0, 0.0}));
+    map.Add(Region(Rect(0.0, 5.0, geometry::EdgeKind::kFull), {x, 2.0, 0.0}));
+    const double area = map.union_map().ExploredArea();
+    if (x == 3.5) {
+      EXPECT_LT(area, 40.0 - 0.1);
+      EXPECT_EQ(map.union_map().Explored().size(), 2u);
+    } else {
+      EXPECT_NEAR(area, 40.0, 1e-9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fleetmap::exploration

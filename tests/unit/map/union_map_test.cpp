@@ -187,6 +187,7 @@ TEST(UnionMapTest, RandomRegionsAgreeWithClipper) {
   UnionMapOptions options;
   options.max_batch = 7;
   options.simplify_tolerance_m = 0.0;
+  options.carve_to_m = 0.0;  // the plain union (carving: the tests below)
   UnionMap map(options);
   geometry::MultiPolygon all;
   std::vector<LabelledPolygon> inputs;
@@ -224,6 +225,94 @@ TEST(UnionMapTest, RandomRegionsAgreeWithClipper) {
     }
 }
 
+// A far view claims a room free over a thin wall at x = 5 (it fell between two beams); a
+// later view from beside it sees the wall's face as a FULL edge.
+constexpr double kWallX = 5.0;
+LabelledPolygon FarView() { return Rect(0, 0, 10, 4); }
+LabelledPolygon CloseView() {
+  return Rect(2, 0, kWallX, 4, {EdgeKind::kFree, EdgeKind::kFull, EdgeKind::kFree, EdgeKind::kFree});
+}
+const Vec2 kCloseViewpoint(3.5, 2.0);  // 2.5 m from the wall's ends
+
+TEST(UnionMapTest, AWallSeenLaterTakesBackTheFreeSpaceClaimedOverIt) {
+  const UnionMapOptions options;
+  UnionMap map(options);
+  map.Add(FarView(), 1);
+  map.Add(CloseView(), 2, kCloseViewpoint);
+  // The strip from carve_from_m to carve_to_m behind the face is cut out across the room.
+  const double depth = options.carve_to_m - options.carve_from_m;
+  ASSERT_GT(depth, 0.0);
+  EXPECT_NEAR(map.ExploredArea(), 40.0 - 4.0 * depth, 1e-6);
+  EXPECT_EQ(map.Explored().size(), 2u);
+  EXPECT_TRUE(EdgeKindAt(map, {kWallX + options.carve_from_m, 2.0}, EdgeKind::kFull));
+  EXPECT_TRUE(EdgeKindAt(map, {kWallX + options.carve_to_m, 2.0}, EdgeKind::kFull));
+  ExpectRingsSimple(map);
+  // The same in the other order: a batch's strips are cut after its regions are joined.
+  UnionMap both(options);
+  both.Add(CloseView(), 2, kCloseViewpoint);
+  both.Add(FarView(), 1);
+  EXPECT_NEAR(both.ExploredArea(), 40.0 - 4.0 * depth, 1e-6);
+}
+
+TEST(UnionMapTest, WithoutCarvingTheFreeSpaceOverTheWallStays) {
+  UnionMapOptions options;
+  options.carve_to_m = 0.0;
+  UnionMap map(options);
+  map.Add(FarView(), 1);
+  map.Add(CloseView(), 2, kCloseViewpoint);
+  EXPECT_NEAR(map.ExploredArea(), 40.0, 1e-9);
+  EXPECT_EQ(map.Explored().size(), 1u);
+  EXPECT_FALSE(EdgeKindAt(map, {kWallX, 2.0}, EdgeKind::kFull));
+}
+
+TEST(UnionMapTest, AWallSeenFromFarOrFromNowhereCutsNothing) {
+  UnionMap far, nowhere;
+  far.Add(FarView(), 1);
+  far.Add(CloseView(), 2, Vec2(2.0, 2.0));  // 3.6 m from the wall's ends, beyond carve_range_m
+  nowhere.Add(FarView(), 1);
+  nowhere.Add(CloseView(), 2);
+  EXPECT_NEAR(far.ExploredArea(), 40.0, 1e-9);
+  EXPECT_NEAR(nowhere.ExploredArea(), 40.0, 1e-9);
+  UnionMap farther(UnionMapOptions{.carve_range_m = 4.0});
+  farther.Add(FarView(), 1);
+  farther.Add(CloseView(), 2, Vec2(2.0, 2.0));
+  EXPECT_LT(farther.ExploredArea(), 40.0 - 0.1);
+}
+
+TEST(UnionMapTest, AWallAtTheMapsBorderChangesNothing) {
+  // The usual case: the face lies on the union's boundary, nothing of the map is behind it.
+  UnionMap carved, plain(UnionMapOptions{.carve_to_m = 0.0});
+  for (UnionMap* map : {&carved, &plain}) {
+    map->Add(CloseView(), 2, kCloseViewpoint);
+    map->Add(Rect(3, 1, kWallX, 3, {EdgeKind::kFree, EdgeKind::kFull, EdgeKind::kFree, EdgeKind::kFree}),
+             2, Vec2(4.0, 2.0));
+  }
+  EXPECT_NEAR(carved.ExploredArea(), plain.ExploredArea(), 1e-12);
+  EXPECT_EQ(carved.Labelled()[0].outer.vertices.size(), plain.Labelled()[0].outer.vertices.size());
+  EXPECT_NEAR(FullLength(carved), 4.0, 1e-9);
+}
+
+TEST(UnionMapTest, AFullEdgeShorterThanTheCarveMinimumCutsNothing) {
+  UnionMapOptions options;
+  options.carve_min_edge_m = 4.5;  // the close view's face is 4 m long
+  UnionMap map(options);
+  map.Add(FarView(), 1);
+  map.Add(CloseView(), 2, kCloseViewpoint);
+  EXPECT_NEAR(map.ExploredArea(), 40.0, 1e-9);
+}
+
+TEST(UnionMapTest, ALaterViewOverTheCutClaimsItAgain) {
+  // The union takes the latest word: a region integrated after the wall covers the strip.
+  UnionMap map;
+  map.Add(FarView(), 1);
+  map.Add(CloseView(), 2, kCloseViewpoint);
+  map.Flush();
+  ASSERT_LT(map.ExploredArea(), 40.0 - 0.1);
+  map.Add(FarView(), 1);
+  EXPECT_NEAR(map.ExploredArea(), 40.0, 1e-9);
+  EXPECT_EQ(map.Explored().size(), 1u);
+}
+
 TEST(UnionMapTest, BadInputIsRejectedWithAStatus) {
   UnionMap map;
   EXPECT_EQ(map.Add(LabelledPolygon{}, 1), AddStatus::kEmpty);
@@ -244,6 +333,8 @@ TEST(UnionMapTest, BadInputIsRejectedWithAStatus) {
   EXPECT_EQ(map.Add(outside_hole, 1), AddStatus::kInvalidPolygon);
   LabelledPolygon huge = Rect(0, 0, 1e9, 1);
   EXPECT_EQ(map.Add(huge, 1), AddStatus::kInvalidPolygon);
+  EXPECT_EQ(map.Add(Rect(0, 0, 1, 1), 1, Vec2(std::numeric_limits<double>::infinity(), 0.0)),
+            AddStatus::kInvalidPolygon);
   EXPECT_EQ(map.RegionCount(), 0u);
   EXPECT_TRUE(map.Explored().empty());
   EXPECT_TRUE(map.FreeEdges().empty());
@@ -253,6 +344,12 @@ TEST(UnionMapTest, BadInputIsRejectedWithAStatus) {
   EXPECT_THROW(UnionMap{bad}, std::invalid_argument);
   bad = {};
   bad.max_batch = 0;
+  EXPECT_THROW(UnionMap{bad}, std::invalid_argument);
+  bad = {};
+  bad.carve_to_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(UnionMap{bad}, std::invalid_argument);
+  bad = {};
+  bad.carve_from_m = -0.01;
   EXPECT_THROW(UnionMap{bad}, std::invalid_argument);
 }
 

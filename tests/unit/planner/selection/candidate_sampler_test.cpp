@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include "tests/unit/planner/selection/test_scenes.hpp"
@@ -72,6 +73,44 @@ TEST(CandidateSamplerTest, CandidatesAreSafeAwayFromWallsAndSeeTheirEdge) {
   }
 }
 
+// A room [0, 6]^2 whose east wall has a 0.2 m gap at y = 3; through it the robot saw a thin
+// wedge out to x = 9, whose far end is the free edge. The band (0.3-2 m) lies inside the wedge,
+// outside C_r- (the room eroded by 0.3 m): no position. The far band (2-5 m) reaches back
+// through the gap into the room, where positions see the edge along the wedge.
+TEST(CandidateSamplerTest, AnEdgeAtTheEndOfAThinWedgeGetsPositionsFromTheFarBand) {
+  testing::SceneData d;
+  const geometry::Ring outline = {{0, 0}, {6, 0},   {6, 2.9}, {9, 2.8},
+                                  {9, 3.2}, {6, 3.1}, {6, 6},   {0, 6}};
+  d.explored = {geometry::Polygon{outline, {}}};
+  map::FreeEdge edge;
+  edge.id = 7;
+  edge.chain = {{9, 2.8}, {9, 3.2}};
+  edge.length_m = 0.4;
+  d.free_edges = {edge};
+  d.full_edges = {{{0, 0}, {6, 0}}, {{6, 0}, {6, 2.9}}, {{6, 3.1}, {6, 6}},
+                  {{6, 6}, {0, 6}}, {{0, 6}, {0, 0}}};
+  d.safe_region = {geometry::Polygon{Rect(0.3, 0.3, 5.7, 5.7), {}}};
+  d.planner = std::make_unique<testing::StraightLinePlanner>(d.safe_region);
+  SamplerOptions near_only;
+  near_only.far_band_max_m = 0.0;
+  Rng a = MakeRng(3);
+  const SampleResult none = SampleCandidates(d.Scene(), {}, near_only, a);
+  EXPECT_TRUE(none.candidates.empty());
+  EXPECT_EQ(none.stats.drawn, near_only.max_draws_per_edge);
+  const SamplerOptions options;
+  Rng b = MakeRng(3);
+  const SampleResult far = SampleCandidates(d.Scene(), {}, options, b);
+  ASSERT_FALSE(far.candidates.empty());
+  for (const Candidate& c : far.candidates) {
+    const geometry::Vec2 p = c.pose.Translation();
+    EXPECT_TRUE(geometry::Contains(d.safe_region, p));
+    const double band = DistanceToChain(edge.chain, p);
+    EXPECT_GE(band, options.band_max_m - 1e-9);
+    EXPECT_LE(band, options.far_band_max_m + 1e-9);
+    EXPECT_LT(DistanceToChain(edge.chain, c.target), 1e-9);
+  }
+}
+
 TEST(CandidateSamplerTest, OutOfRangeEdgesAreNotVisible) {
   const auto data = Corridor();
   SamplerOptions options;
@@ -118,6 +157,9 @@ TEST(CandidateSamplerTest, BadOptionsThrow) {
   SamplerOptions bad;
   bad.band_max_m = 0.1;
   bad.band_min_m = 0.5;
+  EXPECT_THROW(SampleCandidates(data.Scene(), {}, bad, rng), std::invalid_argument);
+  bad = SamplerOptions{};
+  bad.far_band_max_m = -1.0;
   EXPECT_THROW(SampleCandidates(data.Scene(), {}, bad, rng), std::invalid_argument);
   bad = SamplerOptions{};
   bad.max_draws_per_edge = 1;
