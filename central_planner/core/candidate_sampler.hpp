@@ -22,7 +22,7 @@ struct SamplerOptions {
   // When the band keeps no position, one more round of draws out to this distance (0: none).
   // A free edge seen through a gap ends a thin wedge of explored space whose band lies outside
   // C_r-; farther back along the wedge, through the gap, are the positions that see it
-  // (docs/benchmark.md, problem 9).
+  // (docs/benchmark.md, problems 9 and 10).
   double far_band_max_m = 5.0;
   // Minimum distance to a full edge. The default is the safe region's own clearance (robot
   // radius 0.25 m + margin 0.05 m): the simulated laser sees from 2 cm on, so closeness to walls
