@@ -64,19 +64,20 @@ geometry::LabelledPolygon Rect(double x0, double x1, geometry::EdgeKind right) {
   return p;
 }
 
+// The far view, then the close view taken from `x` on the line y = 2.
+ExplorationMap FarThenCloseFrom(double x) {
+  ExplorationMap map;
+  map.Add(Region(Rect(0.0, 10.0, geometry::EdgeKind::kFree), {1.0, 2.0, 0.0}));
+  map.Add(Region(Rect(0.0, 5.0, geometry::EdgeKind::kFull), {x, 2.0, 0.0}));
+  return map;
+}
+
 TEST(ExplorationMap, AWallSeenFromTheRegionsPoseIsCutOutOfTheFreeSpace) {
-  for (const double x : {3.5, 0.5}) {  // 2.5 m and 5.4 m from the wall's ends
-    ExplorationMap map;
-    map.Add(Region(Rect(0.0, 10.0, geometry::EdgeKind::kFree), {1.0, 2.0, 0.0}));
-    map.Add(Region(Rect(0.0, 5.0, geometry::EdgeKind::kFull), {x, 2.0, 0.0}));
-    const double area = map.union_map().ExploredArea();
-    if (x == 3.5) {
-      EXPECT_LT(area, 40.0 - 0.1);
-      EXPECT_EQ(map.union_map().Explored().size(), 2u);
-    } else {
-      EXPECT_NEAR(area, 40.0, 1e-9);
-    }
-  }
+  const ExplorationMap near = FarThenCloseFrom(3.5);  // 2.5 m from the wall's ends
+  EXPECT_LT(near.union_map().ExploredArea(), 40.0 - 0.1);
+  EXPECT_EQ(near.union_map().Explored().size(), 2u);
+  const ExplorationMap far = FarThenCloseFrom(0.5);  // 5.4 m: beyond carve_range_m
+  EXPECT_NEAR(far.union_map().ExploredArea(), 40.0, 1e-9);
 }
 
 }  // namespace
