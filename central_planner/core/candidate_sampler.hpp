@@ -30,7 +30,8 @@ struct SamplerOptions {
   // value refuses every position in a passage narrower than twice it (0.4 m lost the 0.8 m wide
   // way along KTH 0510034691's outer wall, docs/benchmark.md problem 4).
   double wall_clearance_m = 0.3;
-  double d_l_search_m = 3.0;            // d_l is exact up to this distance, reported as it beyond
+  double d_l_search_m = 1.0;            // d_l is exact up to this distance, reported as it beyond
+                                        // (f_min needs it only below its threshold t)
   double sight_tolerance_m = 0.02;      // sight lines end this far before their boundary target
 };
 

@@ -19,6 +19,9 @@ namespace {
 // border are always found from both sides.
 constexpr double kBucketSlackM = 1e-6;
 
+// A cell's centre closer than this to an edge is not used as a reference point.
+constexpr double kCentreClearanceM = 1e-6;
+
 // geometry::Orient, inlined for the query loops (same expression, so the same value).
 inline double Orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
@@ -65,6 +68,39 @@ RegionIndex::RegionIndex(const geometry::MultiPolygon& region) {
   items_.resize(offsets_.back());
   for (std::uint32_t i = 0; i < edges_.size(); ++i)
     for_cells(edges_[i], [&](std::size_t c) { items_[counts[c]++] = i; });
+  ComputeCellReferences();
+}
+
+void RegionIndex::ComputeCellReferences() {
+  centre_inside_.assign(static_cast<std::size_t>(nx_ * ny_), kRefUnknown);
+  std::vector<double> crossings;
+  for (long cy = 0; cy < ny_; ++cy) {
+    // The crossings of the line through the row's centres, each counted in the cell holding
+    // its x (as RayCastInside counts them), sorted: a centre's parity is that of the
+    // crossings to its right.
+    const double y = CellCentre(0, cy).y();
+    crossings.clear();
+    for (long cx = 0; cx < nx_; ++cx)
+      for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
+        const Segment& e = edges_[*it];
+        if ((e.a.y() > y) == (e.b.y() > y)) continue;
+        const double x = e.a.x() + (y - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
+        if (Column(x) == cx) crossings.push_back(x);
+      }
+    std::sort(crossings.begin(), crossings.end());
+    std::size_t left = 0;  // crossings at or left of the centre
+    for (long cx = 0; cx < nx_; ++cx) {
+      const Vec2 c = CellCentre(cx, cy);
+      while (left < crossings.size() && crossings[left] <= c.x()) ++left;
+      bool clear = left == 0 || crossings[left - 1] != c.x();
+      for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); clear && it != end;
+           ++it)
+        clear = geometry::DistanceToSegment(c, edges_[*it]) > kCentreClearanceM;
+      if (clear)
+        centre_inside_[static_cast<std::size_t>(cy * nx_ + cx)] =
+            static_cast<std::int8_t>((crossings.size() - left) % 2);
+    }
+  }
 }
 
 RegionIndex::CellRange RegionIndex::RangeOf(const Box2& box) const {
@@ -83,6 +119,27 @@ bool RegionIndex::Contains(const Vec2& p) const {
   const Vec2 slack(kBucketSlackM, kBucketSlackM);
   if (!Box2{bounds_.min - slack, bounds_.max + slack}.Contains(p)) return false;
   if (OnBoundaryNear(p)) return true;
+  // The parity at the cell's centre, flipped by every edge crossing the segment from p to it:
+  // such an edge meets the cell, so it is bucketed there. A touching edge (an end point on the
+  // segment, or p or the centre on its line) leaves it to the ray cast.
+  const long cx = Column(p.x()), cy = Row(p.y());
+  const std::int8_t ref = centre_inside_[static_cast<std::size_t>(cy * nx_ + cx)];
+  if (ref == kRefUnknown) return RayCastInside(p);
+  const Vec2 c = CellCentre(cx, cy);
+  bool inside = ref == 1;
+  for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
+    const Segment& e = edges_[*it];
+    const double o1 = Orient(p, c, e.a), o2 = Orient(p, c, e.b);
+    if ((o1 > 0.0 && o2 > 0.0) || (o1 < 0.0 && o2 < 0.0)) continue;
+    const double o3 = Orient(e.a, e.b, p), o4 = Orient(e.a, e.b, c);
+    if ((o3 > 0.0 && o4 > 0.0) || (o3 < 0.0 && o4 < 0.0)) continue;
+    if (o1 == 0.0 || o2 == 0.0 || o3 == 0.0 || o4 == 0.0) return RayCastInside(p);
+    inside = !inside;
+  }
+  return inside;
+}
+
+bool RegionIndex::RayCastInside(const Vec2& p) const {
   // Even-odd ray cast along p's row of cells, towards the nearer end of the row; a crossing is
   // counted only in the cell holding its x, so an edge bucketed in several cells counts once.
   // (p is not on the boundary, so both directions give the same parity.)

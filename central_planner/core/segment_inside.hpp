@@ -69,6 +69,16 @@ class RegionIndex {
     return items_.data() + offsets_[static_cast<std::size_t>(cy * nx_ + cx) + 1];
   }
   bool OnBoundaryNear(const geometry::Vec2& p) const;
+  // Even-odd parity of p by a ray along its row of cells (p not on the boundary).
+  bool RayCastInside(const geometry::Vec2& p) const;
+  // The parity at every cell's centre, for Contains to count only the crossings between p
+  // and its cell's centre: kRefUnknown where a centre is too close to an edge to be used.
+  void ComputeCellReferences();
+  geometry::Vec2 CellCentre(long cx, long cy) const {
+    return origin_ + geometry::Vec2((static_cast<double>(cx) + 0.5) * cell_,
+                                    (static_cast<double>(cy) + 0.5) * cell_);
+  }
+  static constexpr std::int8_t kRefUnknown = -1;
   // Calls fn(edge index) for every edge bucketed in a cell the segment passes through, with
   // repeats; stops early when fn returns false. Returns false when stopped.
   template <typename Fn>
@@ -82,6 +92,7 @@ class RegionIndex {
   long ny_ = 0;
   std::vector<std::uint32_t> offsets_;  // CSR: cell c holds items_[offsets_[c], offsets_[c+1])
   std::vector<std::uint32_t> items_;
+  std::vector<std::int8_t> centre_inside_;  // per cell: 1 inside, 0 outside, kRefUnknown
 };
 
 }  // namespace fleetmap::planner

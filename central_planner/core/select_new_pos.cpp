@@ -122,6 +122,10 @@ void Validate(const SelectOptions& options) {
   Validate(options.utility);
   Validate(options.prediction);
   if (options.m_best == 0) throw std::invalid_argument("selection: m_best must be >= 1");
+  if (options.sampler.d_l_search_m < options.utility.f_min_threshold_m) {
+    throw std::invalid_argument(
+        "selection: sampler.d_l_search_m must be >= utility.f_min_threshold_m (f_min's t)");
+  }
 }
 
 void SetCounts(const Step1Counts& counts, SelectResult& out) {

@@ -8,6 +8,7 @@ namespace fleetmap::planner {
 namespace {
 
 constexpr double kMaxCells = 1 << 20;
+constexpr double kFirstDistanceBoxM = 0.5;  // Distance: the first square's half-side
 
 }  // namespace
 
@@ -89,13 +90,19 @@ bool SegmentIndex::Clear(const geometry::Vec2& a, const geometry::Vec2& b) const
 }
 
 double SegmentIndex::Distance(const geometry::Vec2& p, double cap) const {
-  const geometry::Box2 box{p - geometry::Vec2(cap, cap), p + geometry::Vec2(cap, cap)};
-  double best = cap;  // a minimum: the visiting order and repeats do not change it
-  Visit(box, [&](std::uint32_t i) {
-    best = std::min(best, geometry::DistanceToSegment(p, segments_[i]));
-    return true;
-  });
-  return best;
+  // Squares of half-side h growing to cap: a segment that meets no square of half-side h is
+  // farther than h, so once the nearest within one is at most h it is the nearest of all
+  // (the same minimum as one search of the whole cap, at a fraction of the segments).
+  double h = std::isfinite(cap) && cap > 0.0 ? std::min(cap, kFirstDistanceBoxM) : cap;
+  for (;; h = std::min(cap, 2.0 * h)) {
+    const geometry::Box2 box{p - geometry::Vec2(h, h), p + geometry::Vec2(h, h)};
+    double best = cap;  // a minimum: the visiting order and repeats do not change it
+    Visit(box, [&](std::uint32_t i) {
+      best = std::min(best, geometry::DistanceToSegment(p, segments_[i]));
+      return true;
+    });
+    if (best <= h || !(h < cap)) return best;
+  }
 }
 
 std::vector<geometry::Segment> BoundarySegments(const geometry::MultiPolygon& polygons) {

@@ -3,11 +3,13 @@
 #include "shared/geometry/clipper_detail.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace fleetmap::geometry::clipper_detail {
 
@@ -61,9 +63,22 @@ Ring ToRing(const cl::Path& path, bool ccw) {
 
 namespace {
 
+// True when the path visits some vertex twice (sorted copy: no allocation per vertex).
+bool HasRepeat(const cl::Path& path) {
+  std::vector<std::pair<cl::cInt, cl::cInt>> sorted;
+  sorted.reserve(path.size());
+  for (const cl::IntPoint& q : path) sorted.emplace_back(q.X, q.Y);
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
 // Splits a closed path at every vertex it visits twice into loops that visit none twice
 // (a pinched ring becomes two rings touching at the pinch); loops without area are dropped.
 void SplitAtRepeats(const cl::Path& path, cl::Paths& loops) {
+  if (!HasRepeat(path)) {  // the common case, the same loop the walk below gives
+    if (path.size() >= 3 && cl::Area(path) != 0.0) loops.push_back(path);
+    return;
+  }
   std::map<std::pair<cl::cInt, cl::cInt>, std::size_t> seen;  // vertex -> index in stack
   cl::Path stack;
   for (const cl::IntPoint& q : path) {
@@ -82,6 +97,21 @@ void SplitAtRepeats(const cl::Path& path, cl::Paths& loops) {
   if (stack.size() >= 3 && cl::Area(stack) != 0.0) loops.push_back(std::move(stack));
 }
 
+// The path's bounding box on the grid: {min x, min y, max x, max y}.
+std::array<cl::cInt, 4> GridBounds(const cl::Path& path) {
+  std::array<cl::cInt, 4> b{path.front().X, path.front().Y, path.front().X, path.front().Y};
+  for (const cl::IntPoint& q : path) {
+    b[0] = std::min(b[0], q.X), b[1] = std::min(b[1], q.Y);
+    b[2] = std::max(b[2], q.X), b[3] = std::max(b[3], q.Y);
+  }
+  return b;
+}
+
+bool Within(const std::array<cl::cInt, 4>& inner, const std::array<cl::cInt, 4>& outer) {
+  return inner[0] >= outer[0] && inner[1] >= outer[1] && inner[2] <= outer[2] &&
+         inner[3] <= outer[3];
+}
+
 // True when some vertex of `inner` lies strictly inside `outer`.
 bool Inside(const cl::Path& inner, const cl::Path& outer) {
   for (const cl::IntPoint& q : inner) {
@@ -98,13 +128,21 @@ void AddLoops(cl::Paths loops, MultiPolygon& out) {
   for (cl::Path& loop : loops) (cl::Orientation(loop) ? outers : inners).push_back(std::move(loop));
   if (outers.empty()) return;
   const std::size_t first = out.size();
-  for (const cl::Path& o : outers) out.push_back(Polygon{ToRing(o, true), {}});
+  std::vector<std::array<cl::cInt, 4>> bounds;  // an outer around a hole holds its box
+  std::vector<double> areas;
+  for (const cl::Path& o : outers) {
+    out.push_back(Polygon{ToRing(o, true), {}});
+    bounds.push_back(GridBounds(o));
+    areas.push_back(cl::Area(o));
+  }
   for (const cl::Path& h : inners) {
     std::size_t best = 0;
     double best_area = -1.0;
+    const std::array<cl::cInt, 4> box = outers.size() > 1 ? GridBounds(h) : bounds.front();
     for (std::size_t i = 0; i < outers.size() && outers.size() > 1; ++i) {
-      const double area = cl::Area(outers[i]);
-      if ((best_area < 0.0 || area < best_area) && Inside(h, outers[i])) {
+      const double area = areas[i];
+      if ((best_area < 0.0 || area < best_area) && Within(box, bounds[i]) &&
+          Inside(h, outers[i])) {
         best = i;
         best_area = area;
       }

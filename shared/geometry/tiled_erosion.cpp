@@ -4,8 +4,9 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
-#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -205,12 +206,6 @@ void RemoveSeams(cl::Path& path, cl::cInt tile) {
 using Point = std::pair<cl::cInt, cl::cInt>;
 using LineId = std::pair<int, cl::cInt>;  // (0: the vertical x = c, 1: the horizontal y = c)
 
-struct PointHash {
-  std::size_t operator()(const Point& p) const {
-    return std::hash<cl::cInt>()(p.first) * 1000003u ^ std::hash<cl::cInt>()(p.second);
-  }
-};
-
 // The edges of tile-line intervals that the parts on the two sides do not share: on each
 // line, every edge is cut at every end point on it, and opposite copies of an interval cancel.
 void AddUnsharedLineEdges(const std::map<LineId, std::vector<Point>>& on_lines,
@@ -240,11 +235,28 @@ void AddUnsharedLineEdges(const std::map<LineId, std::vector<Point>>& on_lines,
 }
 
 // Walks the directed edges into closed rings; false when some chain does not close (parts
-// that disagree along a tile line), for the caller to fall back to Clipper's union.
+// that disagree along a tile line), for the caller to fall back to Clipper's union. A ring
+// goes on along the unused edge of smallest index that leaves its end.
 bool LinkRings(const std::vector<std::pair<Point, Point>>& edges, cl::Paths& rings) {
-  std::unordered_map<Point, std::vector<std::size_t>, PointHash> leaving;
-  for (std::size_t k = edges.size(); k-- > 0;) leaving[edges[k].first].push_back(k);
+  std::vector<std::size_t> by_start(edges.size());  // by start point, then by index
+  std::iota(by_start.begin(), by_start.end(), std::size_t{0});
+  std::sort(by_start.begin(), by_start.end(), [&edges](std::size_t a, std::size_t b) {
+    return edges[a].first != edges[b].first ? edges[a].first < edges[b].first : a < b;
+  });
+  std::vector<std::size_t> cursor(by_start.size());  // at a point's first slot: its next one
+  std::iota(cursor.begin(), cursor.end(), std::size_t{0});
   std::vector<bool> used(edges.size(), false);
+  const auto leaving = [&](const Point& p) -> std::optional<std::size_t> {
+    const auto it = std::lower_bound(
+        by_start.begin(), by_start.end(), p,
+        [&edges](std::size_t k, const Point& q) { return edges[k].first < q; });
+    if (it == by_start.end() || edges[*it].first != p) return std::nullopt;
+    std::size_t& slot = cursor[static_cast<std::size_t>(it - by_start.begin())];
+    while (slot < by_start.size() && edges[by_start[slot]].first == p && used[by_start[slot]])
+      ++slot;
+    if (slot == by_start.size() || edges[by_start[slot]].first != p) return std::nullopt;
+    return by_start[slot];
+  };
   for (std::size_t first = 0; first < edges.size(); ++first) {
     if (used[first]) continue;
     cl::Path ring;
@@ -254,10 +266,9 @@ bool LinkRings(const std::vector<std::pair<Point, Point>>& edges, cl::Paths& rin
       ring.emplace_back(edges[k].first.first, edges[k].first.second);
       const Point end = edges[k].second;
       if (end == edges[first].first) break;
-      std::vector<std::size_t>& next = leaving[end];
-      while (!next.empty() && used[next.back()]) next.pop_back();
-      if (next.empty()) return false;
-      k = next.back();
+      const std::optional<std::size_t> next = leaving(end);
+      if (!next) return false;
+      k = *next;
     }
     rings.push_back(std::move(ring));
   }

@@ -2,8 +2,10 @@
 // config/worlds/kth/ (origin and licence in config/worlds/kth/README.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <utility>
 #include <random>
 #include <string>
@@ -156,6 +158,40 @@ TEST(KthExplorationRegion, APocketWithoutBitangentEdgesOutIsStillReached) {
     EXPECT_EQ(r.waypoints.back(), to);
     EXPECT_GT(r.length_m, (to - from).norm());
   }
+}
+
+// RegionIndex::Contains counts crossings from p to its cell's centre, whose parity is kept
+// from the ray cast of the row: on a real floor (about 100 pockets and holes) it must answer
+// as the ring-by-ring test everywhere, points in walls, holes and outside included.
+TEST_F(KthFloorTest, ContainsAgreesWithTheRingTestEverywhere) {
+  const RegionIndex index(*region_);
+  const geometry::Box2 box = index.Bounds();
+  std::vector<geometry::Segment> edges;
+  const auto add_ring = [&edges](const geometry::Ring& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) edges.push_back(geometry::Edge(ring, i));
+  };
+  for (const geometry::Polygon& polygon : *region_) {
+    add_ring(polygon.outer);
+    for (const geometry::Ring& hole : polygon.holes) add_ring(hole);
+  }
+  Rng rng = MakeRng(17);
+  std::uniform_real_distribution<double> ux(box.min.x() - 1.0, box.max.x() + 1.0),
+      uy(box.min.y() - 1.0, box.max.y() + 1.0);
+  int inside = 0, compared = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p(ux(rng), uy(rng));
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const geometry::Segment& e : edges)
+      clearance = std::min(clearance, geometry::DistanceToSegment(p, e));
+    if (clearance < 1e-6) continue;  // on the boundary both say inside, by different rules
+    const bool expected = geometry::Contains(*region_, p);
+    ASSERT_EQ(index.Contains(p), expected) << p.transpose();
+    inside += expected;
+    ++compared;
+  }
+  EXPECT_GT(compared, 19000);
+  EXPECT_GT(inside, 2000);
+  EXPECT_LT(inside, compared - 2000);
 }
 
 }  // namespace

@@ -3,5 +3,5 @@
 fleetmap_add_test(planner_selection_test
   SOURCES utility_test.cpp uncertainty_test.cpp candidate_sampler_test.cpp
           visibility_prediction_test.cpp select_new_pos_test.cpp strategies_test.cpp
-          free_edge_index_test.cpp step1_ranking_test.cpp
+          free_edge_index_test.cpp step1_ranking_test.cpp selection_index_test.cpp
   LINKS fleetmap::planner LABEL unit)

@@ -228,6 +228,11 @@ TEST(SelectNewPosTest, BadInputThrows) {
   no_m.m_best = 0;
   EXPECT_THROW(SelectNewPos(data.Scene(), {{5, 2, 0}, 0, 1}, no_m, rng), std::invalid_argument);
   EXPECT_THROW(SelectNewPos(data.Scene(), {{5, 2, 0}, -1.0, 1}, {}, rng), std::invalid_argument);
+  // d_l searched less far than f_min's threshold would make f_min wrong beyond the search.
+  SelectOptions short_d_l;
+  short_d_l.sampler.d_l_search_m = 0.5 * short_d_l.utility.f_min_threshold_m;
+  EXPECT_THROW(SelectNewPos(data.Scene(), {{5, 2, 0}, 0, 1}, short_d_l, rng),
+               std::invalid_argument);
 }
 
 }  // namespace
