@@ -201,7 +201,11 @@ TEST(SimCli, AnAgentKilledMidMoveIsReplacedThenReturnsAndTheRunEndsOk) {
 
   const json m = MetricsAfterExit0(sim, out);
   const auto restarted_status = restarted.WaitFor(std::chrono::seconds(60));
-  ASSERT_TRUE(restarted_status.has_value()) << "the restarted agent did not end";
+  // Seen once in about 30 loaded runs, never explained: the logs say whether the new process
+  // ever heard the planner (its goals) and whether the planner heard it (returned).
+  ASSERT_TRUE(restarted_status.has_value())
+      << "the restarted agent did not end; its log:\n" << ReadText(out / "restarted.log")
+      << "\nthe planner's log:\n" << ReadText(planner_log);
   EXPECT_EQ(*restarted_status, 0) << ReadText(out / "restarted.log");
   EXPECT_EQ(m.value("outcome", ""), "OK") << m.value("reason", "");
   EXPECT_GE(m.value("coverage", 0.0), 0.98);
