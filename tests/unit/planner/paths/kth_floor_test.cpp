@@ -161,7 +161,7 @@ TEST(KthExplorationRegion, APocketWithoutBitangentEdgesOutIsStillReached) {
 }
 
 // RegionIndex::Contains counts crossings from p to its cell's centre, whose parity is kept
-// from the ray cast of the row: on a real floor (about 100 pockets and holes) it must answer
+// from the crossings along the cell's row: on the safe region of a real floor it must answer
 // as the ring-by-ring test everywhere, points in walls, holes and outside included.
 TEST_F(KthFloorTest, ContainsAgreesWithTheRingTestEverywhere) {
   const RegionIndex index(*region_);
