@@ -246,11 +246,23 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
       << "security log: " << denial;
 
   // 2. Robot 2's own partition, robot 3's id in the data: admitted by DDS, refused by the
-  //    planner (the writer's partition binds the id).
-  dds::Writer<messages::VisibilityRegion> own_partition(spoofer, dds::kRegionTopic,
-                                                        dds::RobotPartition(2));
-  dds::Writer<messages::RobotState> own_partition_state(spoofer, dds::kStateTopic,
-                                                        dds::RobotPartition(2));
+  //    planner (the writer's partition binds the id). On a participant of its own, made anew
+  //    when the planner's reader never matches its writer (the Fast DDS 2.9.1 flake below,
+  //    seen with this writer on a clean-clone CI run, 21 Dec 2026).
+  std::unique_ptr<dds::Participant> poser;
+  std::unique_ptr<dds::Writer<messages::VisibilityRegion>> own_partition;
+  std::unique_ptr<dds::Writer<messages::RobotState>> own_partition_state;
+  const auto make_poser = [&] {
+    own_partition.reset();  // before their participant
+    own_partition_state.reset();
+    poser = std::make_unique<dds::Participant>(
+        SecureOptions(domain, dds::RobotIdentity(2), out / "poser.security.log"));
+    own_partition = std::make_unique<dds::Writer<messages::VisibilityRegion>>(
+        *poser, dds::kRegionTopic, dds::RobotPartition(2));
+    own_partition_state = std::make_unique<dds::Writer<messages::RobotState>>(
+        *poser, dds::kStateTopic, dds::RobotPartition(2));
+  };
+  make_poser();
   // 3. A writer admitted in robot_2's partition that moves to robot_3's afterwards (a
   //    participant of its own, so that only its Publisher moves).
   std::unique_ptr<dds::Participant> mover;
@@ -265,8 +277,13 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
   make_mover();
 
   cli::ChildProcess sim("fleetmap sim", SecureSimArgv(out, domain), (out / "sim.log").string());
-  ASSERT_TRUE(own_partition.WaitForReaders(1, std::chrono::seconds(60)))
-      << "the planner's region reader never matched robot 2's writer";
+  bool poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(30));
+  for (int attempt = 1; attempt < 3 && !poser_matched; ++attempt) {
+    make_poser();
+    poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(15));
+  }
+  ASSERT_TRUE(poser_matched)
+      << "the planner's region reader matched none of three participants' robot-2 writers";
   // With DDS-Security, Fast DDS 2.9.1 now and then never matches one writer with the planner's
   // region reader (docs/several_hosts.md); the agents then recreate their participant, and so
   // does this test (what it checks is the planner's refusal of a moved writer, not that).
@@ -288,8 +305,8 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
   std::optional<int> status;
   const auto deadline = Clock::now() + std::chrono::minutes(5);
   while (!(status = sim.Poll()) && Clock::now() < deadline) {
-    own_partition.Write(InjectedRegion(3, ++sequence));
-    own_partition_state.Write(InjectedState(3));
+    own_partition->Write(InjectedRegion(3, ++sequence));
+    own_partition_state->Write(InjectedState(3));
     moved.Write(InjectedRegion(3, ++sequence));
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
