@@ -277,13 +277,15 @@ TEST(SecureSim, RobotTwosCredentialsCannotPublishAsRobotThree) {
   make_mover();
 
   cli::ChildProcess sim("fleetmap sim", SecureSimArgv(out, domain), (out / "sim.log").string());
-  bool poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(30));
-  for (int attempt = 1; attempt < 3 && !poser_matched; ++attempt) {
+  // The run lasts about 12 s, so the attempts are short: 8 s for the first (the planner's
+  // start included), 4 s for each of up to four new participants.
+  bool poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(8));
+  for (int attempt = 1; attempt < 5 && !poser_matched; ++attempt) {
     make_poser();
-    poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(15));
+    poser_matched = own_partition->WaitForReaders(1, std::chrono::seconds(4));
   }
   ASSERT_TRUE(poser_matched)
-      << "the planner's region reader matched none of three participants' robot-2 writers";
+      << "the planner's region reader matched none of five participants' robot-2 writers";
   // With DDS-Security, Fast DDS 2.9.1 now and then never matches one writer with the planner's
   // region reader (docs/several_hosts.md); the agents then recreate their participant, and so
   // does this test (what it checks is the planner's refusal of a moved writer, not that).
