@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -32,6 +33,13 @@ bool Finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y())
 // Parameter of p projected on a->b (|b - a| = len > 0).
 double Project(const Vec2& a, const Vec2& b, double len, const Vec2& p) {
   return (p - a).dot(b - a) / (len * len);
+}
+
+// Where e crosses the horizontal line at y, by the half-open rule of the even-odd ray cast
+// (an end point exactly at y counts on the side above); nullopt when it does not.
+std::optional<double> CrossingX(const Segment& e, double y) {
+  if ((e.a.y() > y) == (e.b.y() > y)) return std::nullopt;
+  return e.a.x() + (y - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
 }
 
 }  // namespace
@@ -82,10 +90,8 @@ void RegionIndex::ComputeCellReferences() {
     crossings.clear();
     for (long cx = 0; cx < nx_; ++cx)
       for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
-        const Segment& e = edges_[*it];
-        if ((e.a.y() > y) == (e.b.y() > y)) continue;
-        const double x = e.a.x() + (y - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
-        if (Column(x) == cx) crossings.push_back(x);
+        const std::optional<double> x = CrossingX(edges_[*it], y);
+        if (x && Column(*x) == cx) crossings.push_back(*x);
       }
     std::sort(crossings.begin(), crossings.end());
     std::size_t left = 0;  // crossings at or left of the centre
@@ -149,10 +155,8 @@ bool RegionIndex::RayCastInside(const Vec2& p) const {
   bool inside = false;
   for (long cx = from; towards_right ? cx < nx_ : cx >= 0; cx += towards_right ? 1 : -1) {
     for (const std::uint32_t *it = CellBegin(cx, cy), *end = CellEnd(cx, cy); it != end; ++it) {
-      const Segment& e = edges_[*it];
-      if ((e.a.y() > p.y()) == (e.b.y() > p.y())) continue;
-      const double x = e.a.x() + (p.y() - e.a.y()) * (e.b.x() - e.a.x()) / (e.b.y() - e.a.y());
-      if ((towards_right ? x > p.x() : x < p.x()) && Column(x) == cx) inside = !inside;
+      const std::optional<double> x = CrossingX(edges_[*it], p.y());
+      if (x && (towards_right ? *x > p.x() : *x < p.x()) && Column(*x) == cx) inside = !inside;
     }
   }
   return inside;

@@ -136,15 +136,16 @@ void AddLoops(cl::Paths loops, MultiPolygon& out) {
     areas.push_back(cl::Area(o));
   }
   for (const cl::Path& h : inners) {
-    std::size_t best = 0;
-    double best_area = -1.0;
-    const std::array<cl::cInt, 4> box = outers.size() > 1 ? GridBounds(h) : bounds.front();
-    for (std::size_t i = 0; i < outers.size() && outers.size() > 1; ++i) {
-      const double area = areas[i];
-      if ((best_area < 0.0 || area < best_area) && Within(box, bounds[i]) &&
-          Inside(h, outers[i])) {
-        best = i;
-        best_area = area;
+    std::size_t best = 0;  // the only outer, or the smallest one around the hole
+    if (outers.size() > 1) {
+      const std::array<cl::cInt, 4> box = GridBounds(h);
+      double best_area = -1.0;
+      for (std::size_t i = 0; i < outers.size(); ++i) {
+        if ((best_area < 0.0 || areas[i] < best_area) && Within(box, bounds[i]) &&
+            Inside(h, outers[i])) {
+          best = i;
+          best_area = areas[i];
+        }
       }
     }
     out[first + best].holes.push_back(ToRing(h, false));
